@@ -1,0 +1,101 @@
+// The rpl program: run a plan file, evaluate an expression, or start the REPL.
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "cli/repl.hpp"
+#include "runtime/interpreter.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
+       rpl [options] -e EXPR
+
+  FILE.rpl            load and run a file of Lisp forms
+  -e EXPR             evaluate EXPR and print its value
+  (no file, no -e)    start the interactive REPL
+
+options:
+  --max-steps N       stop with an error after N function calls and loop iterations
+  --heap-cap MB       stop with an error when more than MB MiB of heap is live
+  --max-depth N       Lisp call depth limit (default 1000000)
+  --sandbox           no file system access from Lisp code
+  -h, --help          this text
+
+exit status: 0 success, 1 Lisp error, 2 usage error
+)";
+
+int usage_error(const std::string& message) {
+  std::cerr << "rpl: " << message << "\n" << kUsage;
+  return 2;
+}
+
+bool parse_count(const char* text, uint64_t* out) {
+  char* end = nullptr;
+  errno = 0;
+  unsigned long long v = std::strtoull(text, &end, 10);
+  if (errno || end == text || *end || text[0] == '-') return false;
+  *out = v;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  arplan::Interpreter::Options options;
+  std::vector<std::string> expressions;
+  std::string file;
+  for (int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    auto value = [&](const char* what) -> const char* {
+      if (i + 1 >= argc) return nullptr;
+      (void)what;
+      return argv[++i];
+    };
+    uint64_t n = 0;
+    if (arg == "-h" || arg == "--help") {
+      std::cout << kUsage;
+      return 0;
+    } else if (arg == "-e") {
+      const char* e = value("-e");
+      if (!e) return usage_error("-e needs an expression");
+      expressions.emplace_back(e);
+    } else if (arg == "--max-steps" || arg == "--heap-cap" || arg == "--max-depth") {
+      const char* v = value(arg.c_str());
+      if (!v || !parse_count(v, &n) || n == 0)
+        return usage_error(arg + " needs a positive whole number");
+      if (arg == "--max-steps") options.limits.step_budget = n;
+      if (arg == "--heap-cap") options.limits.heap_cap = static_cast<size_t>(n) << 20;
+      if (arg == "--max-depth") options.limits.max_depth = static_cast<size_t>(n);
+    } else if (arg == "--sandbox") {
+      options.sandboxed = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      return usage_error("unknown option " + arg);
+    } else if (file.empty()) {
+      file = arg;
+    } else {
+      return usage_error("more than one file given: " + file + " and " + arg);
+    }
+  }
+  if (!file.empty() && !expressions.empty()) return usage_error("give a file or -e, not both");
+
+  try {
+    arplan::Interpreter lisp(options);
+    if (!file.empty()) {
+      lisp.load_file(file);
+      std::cout.flush();
+      return 0;
+    }
+    if (!expressions.empty()) {
+      for (const std::string& e : expressions) std::cout << lisp.print(lisp.eval(e, "-e")) << "\n";
+      return 0;
+    }
+    return arplan::cli::run_repl(lisp);
+  } catch (const arplan::Error& e) {
+    std::cout.flush();
+    std::cerr << e.what() << "\n";
+    return 1;
+  }
+}

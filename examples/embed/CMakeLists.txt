@@ -1,0 +1,2 @@
+add_executable(embed_example embed.cpp)
+target_link_libraries(embed_example PRIVATE arplan_interpreter)

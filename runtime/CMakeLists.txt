@@ -1,0 +1,20 @@
+# Layer 1, core: values, heap and GC, reader and printer, analyser and evaluator, fibers.
+add_library(arplan_runtime STATIC
+  analyzer.cpp
+  analyzer_forms.cpp
+  apply.cpp
+  builtins_core.cpp
+  errors.cpp
+  eval.cpp
+  fiber.cpp
+  heap.cpp
+  printer.cpp
+  reader.cpp
+  runtime.cpp
+)
+target_include_directories(arplan_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(arplan_runtime PUBLIC Boost::context)
+
+# Layer 1, the embedding API (runtime/interpreter.hpp): the runtime with its library installed.
+add_library(arplan_interpreter STATIC interpreter.cpp)
+target_link_libraries(arplan_interpreter PUBLIC arplan_stdlib arplan_runtime)

@@ -1,0 +1,311 @@
+// The evaluator's own natives: calling (funcall, apply), evaluation (eval, macroexpand),
+// definitions (%defmacro, %defun, %defparameter), multiple values, conditions, catch/throw,
+// load, and the fiber yield primitive. Special-operator symbols are marked here too.
+#include "runtime/analyzer.hpp"
+#include "runtime/eval.hpp"
+#include "runtime/fiber.hpp"
+#include "runtime/node_types.hpp"
+#include "runtime/printer.hpp"
+
+namespace arplan {
+
+namespace {
+
+Value t_or_nil(Ctx& cx, bool b) { return b ? Value::object(cx.rt.sym.t) : Value::nil(); }
+
+Value native_funcall(Ctx& cx, const Value* args, int nargs) {
+  Value f = args[0];
+  if (f.is(Type::Symbol)) f = cx.symbol_value(f.as<Symbol>());
+  return cx.call(f, args + 1, nargs - 1);
+}
+
+Value native_apply(Ctx& cx, const Value* args, int nargs) {
+  Value f = args[0];
+  if (f.is(Type::Symbol)) f = cx.symbol_value(f.as<Symbol>());
+  StackMark mark(cx);
+  Value* spread = cx.sp;
+  for (int i = 1; i < nargs - 1; ++i) cx.push(args[i]);
+  Value last = args[nargs - 1];
+  if (nargs > 1) {
+    for (Value p = last; !p.is_nil(); p = p.as<Cons>()->cdr) {
+      if (!p.is_cons()) type_error(cx, last, "a proper list as the last argument to apply");
+      cx.push(p.as<Cons>()->car);
+    }
+  }
+  int n = static_cast<int>(cx.sp - spread);
+  return cx.call(f, spread, n);
+}
+
+Value native_eval(Ctx& cx, const Value* args, int) { return eval_form(cx, args[0]); }
+
+Value native_macroexpand_1(Ctx& cx, const Value* args, int) {
+  bool expanded;
+  Value r = macroexpand_1(cx, args[0], &expanded);
+  cx.mv[0] = r;
+  cx.mv[1] = t_or_nil(cx, expanded);
+  cx.mv_count = 2;
+  return r;
+}
+
+Value native_macroexpand(Ctx& cx, const Value* args, int) {
+  StackMark mark(cx);
+  Value& form = cx.push(args[0]);
+  bool any = false, expanded = true;
+  while (expanded) {
+    form = macroexpand_1(cx, form, &expanded);
+    any = any || expanded;
+  }
+  cx.mv[0] = form;
+  cx.mv[1] = t_or_nil(cx, any);
+  cx.mv_count = 2;
+  return form;
+}
+
+Value native_macro_function(Ctx& cx, const Value* args, int) {
+  return as_symbol(cx, args[0])->macro;
+}
+
+Value native_defmacro(Ctx& cx, const Value* args, int) {
+  Symbol* s = as_symbol(cx, args[0]);
+  s->macro = args[1];
+  return args[0];
+}
+
+Value native_defun(Ctx& cx, const Value* args, int) {
+  Symbol* s = as_symbol(cx, args[0]);
+  if (s->is_constant()) simple_error(cx, "defun: cannot redefine the constant " + s->name);
+  s->value = args[1];
+  return args[0];
+}
+
+Value native_proclaim_special(Ctx& cx, const Value* args, int) {
+  as_symbol(cx, args[0])->flags |= Symbol::kSpecial;
+  return args[0];
+}
+
+Value native_defparameter(Ctx& cx, const Value* args, int) {
+  Symbol* s = as_symbol(cx, args[0]);
+  if (s->is_constant()) simple_error(cx, "cannot redefine the constant " + s->name);
+  s->flags |= Symbol::kSpecial;
+  s->value = args[1];
+  return args[0];
+}
+
+Value native_defconstant(Ctx& cx, const Value* args, int) {
+  Symbol* s = as_symbol(cx, args[0]);
+  if (s->is_constant() && !eql(s->value, args[1]))
+    simple_error(cx, "defconstant: " + s->name + " is already a constant with another value");
+  s->value = args[1];
+  s->flags |= Symbol::kConstant;
+  return args[0];
+}
+
+Value native_values(Ctx& cx, const Value* args, int nargs) {
+  if (nargs > kMaxMultipleValues)
+    simple_error(cx, "values: at most " + std::to_string(kMaxMultipleValues) + " values");
+  for (int i = 0; i < nargs; ++i) cx.mv[i] = args[i];
+  cx.mv_count = nargs;
+  return nargs ? args[0] : Value::nil();
+}
+
+Value native_values_list(Ctx& cx, const Value* args, int) {
+  std::vector<Value> items = list_to_vector(cx, args[0]);
+  return native_values(cx, items.data(), static_cast<int>(items.size()));
+}
+
+Value native_throw(Ctx&, const Value* args, int) { throw NonLocalExit{false, args[0], args[1]}; }
+
+Value format_message(Ctx& cx, Value control, const Value* args, int nargs) {
+  Value format = cx.rt.intern("format")->value;
+  if (!is_function(format)) return control;
+  StackMark mark(cx);
+  Value* base = cx.sp;
+  cx.push(Value::nil());
+  cx.push(control);
+  for (int i = 0; i < nargs; ++i) cx.push(args[i]);
+  return cx.call(format, base, nargs + 2);
+}
+
+// Initargs (:key value ...) into the condition's slot plist; :format-control and
+// :format-arguments make its message as for simple-error.
+Value make_condition_from(Ctx& cx, Value type, const Value* initargs, int n) {
+  if (!cx.rt.condition_type_p(type))
+    type_error(cx, type, "a condition type (see define-condition)");
+  StackMark mark(cx);
+  Value slots = vector_to_list(cx.rt, initargs, static_cast<size_t>(n));
+  cx.push(slots);
+  std::string message;
+  Value control, fargs;
+  for (int i = 0; i + 1 < n; i += 2) {
+    if (symbol_name(initargs[i]) == ":format-control") control = initargs[i + 1];
+    if (symbol_name(initargs[i]) == ":format-arguments") fargs = initargs[i + 1];
+  }
+  if (control.is(Type::String)) {
+    std::vector<Value> items = list_to_vector(cx, fargs);
+    Value text = format_message(cx, control, items.data(), static_cast<int>(items.size()));
+    if (text.is(Type::String)) message = text.as<String>()->data;
+  } else {
+    message = std::string(symbol_name(type));
+  }
+  return make_condition(cx, type, message, slots);
+}
+
+Value native_make_condition(Ctx& cx, const Value* args, int nargs) {
+  return make_condition_from(cx, args[0], args + 1, nargs - 1);
+}
+
+Value native_error(Ctx& cx, const Value* args, int nargs) {
+  Value datum = args[0];
+  if (datum.is(Type::Condition)) throw_condition(cx, datum);
+  if (datum.is(Type::String)) {
+    Value text = format_message(cx, datum, args + 1, nargs - 1);
+    std::string message = text.is(Type::String) ? text.as<String>()->data : "error";
+    signal_error(cx, cx.rt.sym.simple_error, message);
+  }
+  if (datum.is(Type::Symbol)) throw_condition(cx, make_condition_from(cx, datum, args + 1, nargs - 1));
+  type_error(cx, datum, "a condition, a condition type or a format string");
+}
+
+Value native_warn(Ctx& cx, const Value* args, int nargs) {
+  Value text = args[0].is(Type::String) ? format_message(cx, args[0], args + 1, nargs - 1)
+                                        : Value::nil();
+  std::string message = text.is(Type::String) ? text.as<String>()->data
+                                               : print_to_string(cx, args[0], false);
+  *cx.rt.errors << "WARNING: " << message << "\n";
+  return Value::nil();
+}
+
+Value native_define_condition_type(Ctx& cx, const Value* args, int) {
+  Symbol* name = as_symbol(cx, args[0]);
+  std::vector<Symbol*> parents;
+  for (Value p = args[1]; p.is_cons(); p = cdr(p)) {
+    if (!cx.rt.condition_type_p(car(p))) type_error(cx, car(p), "a condition type");
+    parents.push_back(car(p).as<Symbol>());
+  }
+  if (parents.empty()) parents.push_back(cx.rt.sym.condition);
+  cx.rt.define_condition_type(name, std::move(parents));
+  return args[0];
+}
+
+Value native_condition_slot(Ctx& cx, const Value* args, int nargs) {
+  if (!args[0].is(Type::Condition)) type_error(cx, args[0], "a condition");
+  for (Value p = args[0].as<Condition>()->slots; p.is_cons() && cdr(p).is_cons(); p = cdr(cdr(p)))
+    if (car(p) == args[1]) return car(cdr(p));
+  return nargs > 2 ? args[2] : Value::nil();
+}
+
+Value native_condition_type(Ctx& cx, const Value* args, int) {
+  if (!args[0].is(Type::Condition)) type_error(cx, args[0], "a condition");
+  return args[0].as<Condition>()->kind;
+}
+
+Value native_condition_backtrace(Ctx& cx, const Value* args, int) {
+  if (!args[0].is(Type::Condition)) type_error(cx, args[0], "a condition");
+  return args[0].as<Condition>()->backtrace;
+}
+
+Value native_conditionp(Ctx& cx, const Value* args, int) {
+  return t_or_nil(cx, args[0].is(Type::Condition));
+}
+
+Value native_typep_condition(Ctx& cx, const Value* args, int) {
+  return t_or_nil(cx, condition_matches(cx, args[0], args[1]));
+}
+
+Value native_load(Ctx& cx, const Value* args, int) {
+  return load_file(cx, as_string(cx, args[0])->data);
+}
+
+Value native_yield(Ctx& cx, const Value*, int) {
+  Fiber::yield(cx);
+  return Value::nil();
+}
+
+Value native_gc(Ctx& cx, const Value*, int) {
+  cx.rt.collect(cx);
+  return Value::fixnum(static_cast<int64_t>(cx.rt.heap().live_bytes()));
+}
+
+struct SpecialEntry {
+  const char* name;
+  SpecialForm form;
+};
+constexpr SpecialEntry kSpecialForms[] = {
+    {"quote", kQuote},
+    {"if", kIf},
+    {"progn", kProgn},
+    {"let", kLet},
+    {"let*", kLetStar},
+    {"lambda", kLambda},
+    {"%named-lambda", kNamedLambda},
+    {"%macro-lambda", kMacroLambda},
+    {"function", kFunction},
+    {"setq", kSetq},
+    {"block", kBlock},
+    {"return-from", kReturnFrom},
+    {"catch", kCatch},
+    {"unwind-protect", kUnwindProtect},
+    {"handler-case", kHandlerCase},
+    {"multiple-value-bind", kMultipleValueBind},
+    {"multiple-value-list", kMultipleValueList},
+    {"destructuring-bind", kDestructuringBind},
+    {"%while", kWhile},
+    {"the", kThe},
+    {"locally", kLocally},
+    {"eval-when", kEvalWhen},
+    {"defmacro", kDefmacro},
+    {"quasiquote", kQuasiquote},
+    {"declare", kDeclare},
+};
+
+}  // namespace
+
+void install_evaluator(Runtime& rt) {
+  for (const SpecialEntry& e : kSpecialForms) rt.intern(e.name)->special_form = e.form;
+  rt.define_native("funcall", native_funcall, Arity::at_least(1),
+                   "(funcall f args...) calls f with args.");
+  rt.define_native("apply", native_apply, Arity::at_least(2),
+                   "(apply f args... list) calls f with args and the elements of list.");
+  rt.define_native("eval", native_eval, 1, "(eval form) evaluates form.");
+  rt.define_native("macroexpand-1", native_macroexpand_1, 1,
+                   "(macroexpand-1 form) expands form once; second value: whether it did.");
+  rt.define_native("macroexpand", native_macroexpand, 1,
+                   "(macroexpand form) expands form until it is no macro call.");
+  rt.define_native("macro-function", native_macro_function, 1,
+                   "(macro-function sym) is sym's macro expander, or nil.");
+  rt.define_native("%defmacro", native_defmacro, 2, "Installs a macro expander.");
+  rt.define_native("%defun", native_defun, 2, "Sets a global function.");
+  rt.define_native("%proclaim-special", native_proclaim_special, 1,
+                   "Makes a symbol a special variable.");
+  rt.define_native("%defparameter", native_defparameter, 2,
+                   "Makes a symbol special and sets its global value.");
+  rt.define_native("%defconstant", native_defconstant, 2, "Defines a constant.");
+  rt.define_native("values", native_values, Arity::at_least(0),
+                   "(values a b ...) returns several values.");
+  rt.define_native("values-list", native_values_list, 1,
+                   "(values-list list) returns the elements of list as values.");
+  rt.define_native("throw", native_throw, 2, "(throw tag value) exits to (catch tag ...).");
+  rt.define_native("error", native_error, Arity::at_least(1),
+                   "(error \"control\" args...) or (error 'type :initarg v ...) signals an error.");
+  rt.define_native("warn", native_warn, Arity::at_least(1),
+                   "(warn \"control\" args...) prints a warning to *error-output*.");
+  rt.define_native("make-condition", native_make_condition, Arity::at_least(1),
+                   "(make-condition 'type :initarg value ...) makes a condition object.");
+  rt.define_native("%define-condition-type", native_define_condition_type, 2,
+                   "Declares a condition type and its parents.");
+  rt.define_native("condition-slot", native_condition_slot, Arity(2, 3),
+                   "(condition-slot c :initarg [default]) reads a condition's slot.");
+  rt.define_native("condition-type", native_condition_type, 1,
+                   "(condition-type c) is the type symbol of condition c.");
+  rt.define_native("condition-backtrace", native_condition_backtrace, 1,
+                   "(condition-backtrace c) lists the Lisp frames where c was signalled.");
+  rt.define_native("conditionp", native_conditionp, 1, "(conditionp x) is true for conditions.");
+  rt.define_native("%condition-typep", native_typep_condition, 2,
+                   "Whether a condition is of a type (or an (or ...) of types).");
+  rt.define_native("load", native_load, 1, "(load \"file.rpl\") evaluates a file.");
+  rt.define_native("yield", native_yield, 0,
+                   "(yield) suspends the current task fiber; the scheduler resumes it later.");
+  rt.define_native("gc", native_gc, 0, "(gc) collects garbage now; returns the live heap bytes.");
+}
+
+}  // namespace arplan

@@ -1,0 +1,116 @@
+// Making, signalling and reporting conditions. A report reads
+//   plan.rpl:3:5: error: unbound variable: cup
+//     at pick (plan.rpl:9:3)
+// with one line per Lisp frame, innermost first.
+#include "runtime/errors.hpp"
+
+#include "runtime/printer.hpp"
+
+namespace arplan {
+
+namespace {
+std::string frame_name(Ctx& cx, Value fn) {
+  if (fn.is(Type::Closure)) {
+    Value name = fn.as<Closure>()->code->name;
+    return name.is_nil() ? "(lambda)" : print_to_string(cx, name, false);
+  }
+  if (fn.is(Type::Native)) return print_to_string(cx, fn.as<Native>()->name, false);
+  return print_to_string(cx, fn, true);
+}
+}  // namespace
+
+Value capture_backtrace(Ctx& cx) {
+  constexpr size_t kMaxFrames = 40;  // a 100,000-deep recursion prints its top, not all of it
+  Runtime& rt = cx.rt;
+  Value result;
+  size_t n = cx.frames.size();
+  size_t shown = n < kMaxFrames ? n : kMaxFrames;
+  std::vector<std::string> lines;
+  for (size_t i = 0; i < shown; ++i) {
+    const Frame& f = cx.frames[n - 1 - i];
+    std::string line = frame_name(cx, f.fn);
+    if (f.call_site && f.call_site->known()) line += " (" + to_string(*f.call_site) + ")";
+    lines.push_back(std::move(line));
+  }
+  if (n > shown) lines.push_back("... " + std::to_string(n - shown) + " more frames");
+  for (size_t i = lines.size(); i-- > 0;) result = rt.cons(rt.make_string(lines[i]), result);
+  return result;
+}
+
+Value make_condition(Ctx& cx, Value type, std::string message, Value slots) {
+  Runtime& rt = cx.rt;
+  auto* c = rt.heap().make<Condition>(Type::Condition);
+  c->kind = type;
+  c->message = Value::nil();
+  c->slots = slots;
+  c->backtrace = Value::nil();
+  Value cv = Value::object(c);
+  StackMark mark(cx);
+  cx.push(cv);
+  c->message = rt.make_string(message);
+  c->backtrace = capture_backtrace(cx);
+  for (size_t i = cx.frames.size(); i-- > 0;)
+    if (cx.frames[i].call_site && cx.frames[i].call_site->known()) {
+      c->pos = *cx.frames[i].call_site;
+      break;
+    }
+  return cv;
+}
+
+void throw_condition(Ctx& cx, Value condition) { throw LispThrow{Handle(cx.rt, condition)}; }
+
+void signal_error(Ctx& cx, Symbol* type, std::string message) {
+  throw_condition(cx, make_condition(cx, Value::object(type), std::move(message)));
+}
+
+void signal_error_at(Ctx& cx, const SourcePos& pos, Symbol* type, std::string message) {
+  Value c = make_condition(cx, Value::object(type), std::move(message));
+  if (pos.known()) c.as<Condition>()->pos = pos;
+  throw_condition(cx, c);
+}
+
+void simple_error(Ctx& cx, std::string message) {
+  signal_error(cx, cx.rt.sym.simple_error, std::move(message));
+}
+
+void type_error(Ctx& cx, Value datum, std::string_view expected) {
+  std::string shown = print_to_string(cx, datum, true);
+  if (shown.size() > 200) shown = shown.substr(0, 200) + "...";
+  signal_error(cx, cx.rt.sym.type_error,
+               "type error: expected " + std::string(expected) + ", got " + shown);
+}
+
+std::string condition_message(Ctx& cx, Value condition) {
+  if (!condition.is(Type::Condition)) return print_to_string(cx, condition, false);
+  auto* c = condition.as<Condition>();
+  Value report = Value::nil();
+  if (c->kind.is(Type::Symbol)) {
+    for (Value p = c->kind.as<Symbol>()->plist; p.is_cons() && cdr(p).is_cons();
+         p = cdr(cdr(p)))
+      if (symbol_name(car(p)) == "%condition-report") report = car(cdr(p));
+  }
+  if (is_function(report)) {
+    Value text = cx.call(report, {condition});
+    if (text.is(Type::String)) return text.as<String>()->data;
+  }
+  return c->message.is(Type::String) ? c->message.as<String>()->data : std::string();
+}
+
+std::string format_error_report(Ctx& cx, Value condition) {
+  std::string out;
+  std::string message = condition_message(cx, condition);
+  if (condition.is(Type::Condition)) {
+    auto* c = condition.as<Condition>();
+    bool positioned_by_reader = cx.rt.subtype_of(c->kind, Value::object(cx.rt.sym.reader_error)) ||
+                                cx.rt.subtype_of(c->kind, Value::object(cx.rt.sym.end_of_file));
+    if (c->pos.known() && !positioned_by_reader) out += to_string(c->pos) + ": ";
+    out += "error: " + message;
+    for (Value p = c->backtrace; p.is_cons(); p = cdr(p))
+      out += "\n  at " + car(p).as<String>()->data;
+  } else {
+    out += "error: " + message;
+  }
+  return out;
+}
+
+}  // namespace arplan

@@ -1,0 +1,213 @@
+// Boost.Context fibers on mmap'd stacks. A stack is reserved with MAP_NORESERVE and a
+// PROT_NONE guard page under it, so 10,000 fibers cost address space, not memory, and the
+// Ctx's C-stack bound (checked by address on every call) turns deep recursion into a Lisp error
+// well before the guard page.
+#include "runtime/fiber.hpp"
+
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include <boost/context/fiber.hpp>
+
+#include "runtime/errors.hpp"
+
+#if defined(ARPLAN_ASAN)
+#include <sanitizer/common_interface_defs.h>
+#endif
+
+namespace arplan {
+
+namespace ctx = boost::context;
+
+namespace {
+
+size_t page_size() {
+  static const size_t size = static_cast<size_t>(sysconf(_SC_PAGESIZE));
+  return size;
+}
+
+#if defined(ARPLAN_ASAN)
+constexpr size_t kStackMargin = size_t{4} << 20;  // sanitizer frames are much larger
+#else
+constexpr size_t kStackMargin = size_t{512} << 10;
+#endif
+
+// A Boost.Context stack allocator: reserve, guard, commit on touch.
+struct ReservedStack {
+  size_t bytes;
+  ctx::stack_context allocate() const {
+    size_t guard = page_size();
+    void* base = mmap(nullptr, bytes + guard, PROT_READ | PROT_WRITE,
+                      MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
+    if (base == MAP_FAILED) throw std::bad_alloc();
+    mprotect(base, guard, PROT_NONE);
+    ctx::stack_context sc;
+    sc.size = bytes + guard;
+    sc.sp = static_cast<char*>(base) + bytes + guard;
+    return sc;
+  }
+  void deallocate(ctx::stack_context& sc) const {
+    munmap(static_cast<char*>(sc.sp) - sc.size, sc.size);
+  }
+};
+
+// ASan must be told about every stack switch, or it reports the other stack's frames as
+// overflows when exceptions unwind.
+struct SanitizerSwitch {
+#if defined(ARPLAN_ASAN)
+  void* fake_stack = nullptr;
+  void start(const void* bottom, size_t size) {
+    __sanitizer_start_switch_fiber(&fake_stack, bottom, size);
+  }
+  void finish(const void** old_bottom, size_t* old_size) {
+    __sanitizer_finish_switch_fiber(fake_stack, old_bottom, old_size);
+  }
+#else
+  void start(const void*, size_t) {}
+  void finish(const void**, size_t*) {}
+#endif
+};
+
+}  // namespace
+
+struct Fiber::State {
+  State(Runtime& rt, Body b, FiberStackSize size)
+      : cx(rt, size.value_stack_slots), body(std::move(b)), stack{size.c_stack_bytes} {}
+  Ctx cx;
+  Body body;
+  ReservedStack stack;
+  ctx::fiber self;    // the suspended fiber, while it is not running
+  ctx::fiber caller;  // whoever resumed it, while it runs
+  bool started = false;
+  bool done = false;
+  std::exception_ptr error;
+  const void* stack_bottom = nullptr;
+  size_t stack_size = 0;
+  const void* caller_bottom = nullptr;
+  size_t caller_size = 0;
+  SanitizerSwitch sanitizer;
+};
+
+Fiber::Fiber(Runtime& rt, Body body, FiberStackSize size)
+    : state_(std::make_unique<State>(rt, std::move(body), size)) {
+  State* st = state_.get();
+  st->cx.fiber = this;
+  st->self = ctx::fiber(std::allocator_arg, st->stack, [st](ctx::fiber&& caller) {
+    st->sanitizer.finish(&st->caller_bottom, &st->caller_size);
+    st->caller = std::move(caller);
+    char probe;
+    st->cx.c_stack_low =
+        reinterpret_cast<uintptr_t>(&probe) - (st->stack.bytes - kStackMargin - (64 << 10));
+    try {
+      st->body(st->cx);
+    } catch (const ctx::detail::forced_unwind&) {
+      throw;
+    } catch (...) {
+      st->error = std::current_exception();
+    }
+    st->done = true;
+    st->sanitizer.start(st->caller_bottom, st->caller_size);
+    return std::move(st->caller);
+  });
+}
+
+Fiber::~Fiber() = default;
+
+bool Fiber::resume() {
+  State* st = state_.get();
+  if (st->done) return false;
+  st->started = true;
+  st->sanitizer.start(nullptr, 0);
+  st->self = std::move(st->self).resume();
+  st->sanitizer.finish(nullptr, nullptr);
+  if (st->error) {
+    auto e = st->error;
+    st->error = nullptr;
+    std::rethrow_exception(e);
+  }
+  return !st->done;
+}
+
+bool Fiber::finished() const { return state_->done; }
+Ctx& Fiber::context() { return state_->cx; }
+
+Fiber* Fiber::of(Ctx& cx) { return static_cast<Fiber*>(cx.fiber); }
+
+void Fiber::yield(Ctx& cx) {
+  Fiber* f = of(cx);
+  if (!f) simple_error(cx, "yield: not running in a task fiber");
+  State* st = f->state_.get();
+  st->sanitizer.start(st->caller_bottom, st->caller_size);
+  st->caller = std::move(st->caller).resume();
+  st->sanitizer.finish(&st->caller_bottom, &st->caller_size);
+}
+
+// The main stack: one long-lived fiber per runtime that runs jobs handed to it.
+namespace {
+struct MainStack {
+  static constexpr size_t kBytes = size_t{4} << 30;
+  ReservedStack stack{kBytes};
+  ctx::fiber self;
+  ctx::fiber caller;
+  const std::function<void()>* job = nullptr;
+  std::exception_ptr error;
+  bool running = false;
+  SanitizerSwitch sanitizer;
+  const void* caller_bottom = nullptr;
+  size_t caller_size = 0;
+};
+
+MainStack& main_stack_of(Runtime& rt);
+}  // namespace
+
+void run_on_main_stack(Runtime& rt, const std::function<void()>& fn) {
+  MainStack& ms = main_stack_of(rt);
+  if (ms.running) {  // already on it (a native calling back into the embedding API)
+    fn();
+    return;
+  }
+  ms.job = &fn;
+  ms.running = true;
+  ms.sanitizer.start(nullptr, 0);
+  ms.self = std::move(ms.self).resume();
+  ms.sanitizer.finish(nullptr, nullptr);
+  ms.running = false;
+  if (ms.error) {
+    auto e = ms.error;
+    ms.error = nullptr;
+    std::rethrow_exception(e);
+  }
+}
+
+namespace {
+MainStack& main_stack_of(Runtime& rt) {
+  if (rt.main_stack_state) return *static_cast<MainStack*>(rt.main_stack_state.get());
+  auto owned = std::shared_ptr<MainStack>(new MainStack());
+  MainStack* ms = owned.get();
+  rt.main_stack_state = owned;
+  Ctx* main_cx = &rt.main();
+  ms->self = ctx::fiber(std::allocator_arg, ms->stack, [ms, main_cx](ctx::fiber&& caller) {
+    ms->sanitizer.finish(&ms->caller_bottom, &ms->caller_size);
+    ms->caller = std::move(caller);
+    char probe;
+    main_cx->c_stack_low =
+        reinterpret_cast<uintptr_t>(&probe) - (MainStack::kBytes - kStackMargin - (64 << 10));
+    for (;;) {
+      try {
+        (*ms->job)();
+      } catch (const ctx::detail::forced_unwind&) {
+        throw;
+      } catch (...) {
+        ms->error = std::current_exception();
+      }
+      ms->sanitizer.start(ms->caller_bottom, ms->caller_size);
+      ms->caller = std::move(ms->caller).resume();
+      ms->sanitizer.finish(&ms->caller_bottom, &ms->caller_size);
+    }
+    return std::move(ms->caller);
+  });
+  return *ms;
+}
+}  // namespace
+
+}  // namespace arplan

@@ -1,0 +1,226 @@
+// Mark-sweep over size-classed blocks. Small objects (≤ 256 bytes) come from per-class free
+// lists threaded through 256 KiB blocks; larger ones are allocated one by one. Marking uses an
+// explicit stack, so deep lists never recurse on the C stack.
+#include "runtime/heap.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace arplan {
+
+void destroy_code_body(CodeBody* body);  // eval side; frees a lambda's node tree
+
+Heap::Heap() = default;
+
+Heap::~Heap() {
+  for (Block& b : blocks_) {
+    size_t slot = static_cast<size_t>(b.size_class + 1) * 16;
+    for (size_t off = 0; off + slot <= kBlockBytes; off += slot) {
+      auto* o = reinterpret_cast<Object*>(b.memory + off);
+      if (o->type != Type::Free) destroy(o);
+    }
+    std::free(b.memory);
+  }
+  for (auto [o, bytes] : large_) {
+    destroy(o);
+    std::free(o);
+  }
+}
+
+void* Heap::allocate(size_t bytes) {
+  if (bytes > 256) return allocate_large(bytes);
+  int cls = static_cast<int>((bytes + 15) / 16) - 1;
+  if (!free_[cls]) refill(cls);
+  FreeSlot* s = free_[cls];
+  free_[cls] = s->next;
+  since_gc_ += static_cast<size_t>(cls + 1) * 16;
+  last_size_class_ = static_cast<uint8_t>(cls);
+  return s;
+}
+
+void* Heap::allocate_large(size_t bytes) {
+  void* p = std::malloc(bytes);
+  if (!p) throw std::bad_alloc();
+  large_.push_back({static_cast<Object*>(p), bytes});
+  since_gc_ += bytes;
+  last_size_class_ = kLargeObject;
+  return p;
+}
+
+void Heap::refill(int cls) {
+  char* mem = static_cast<char*>(std::malloc(kBlockBytes));
+  if (!mem) throw std::bad_alloc();
+  blocks_.push_back({mem, cls});
+  size_t slot = static_cast<size_t>(cls + 1) * 16;
+  FreeSlot* head = free_[cls];
+  for (size_t off = (kBlockBytes / slot - 1) * slot;; off -= slot) {
+    auto* s = reinterpret_cast<FreeSlot*>(mem + off);
+    s->header.type = Type::Free;
+    s->next = head;
+    head = s;
+    if (off == 0) break;
+  }
+  free_[cls] = head;
+}
+
+void Heap::trace_children(Object* o, Marker& m) {
+  switch (o->type) {
+    case Type::Cons: {
+      auto* c = static_cast<Cons*>(o);
+      m.mark(c->car);
+      m.mark(c->cdr);
+      break;
+    }
+    case Type::Symbol: {
+      auto* s = static_cast<Symbol*>(o);
+      m.mark(s->value);
+      m.mark(s->macro);
+      m.mark(s->plist);
+      break;
+    }
+    case Type::Vector:
+      for (Value v : static_cast<Vector*>(o)->items) m.mark(v);
+      break;
+    case Type::HashTable:
+      for (auto& [k, v] : static_cast<HashTable*>(o)->entries) {
+        m.mark(k);
+        m.mark(v);
+      }
+      break;
+    case Type::Code: {
+      auto* c = static_cast<Code*>(o);
+      for (Value v : c->constants) m.mark(v);
+      m.mark(c->name);
+      break;
+    }
+    case Type::Closure: {
+      auto* c = static_cast<Closure*>(o);
+      m.mark(c->code);
+      for (uint32_t i = 0; i < c->nupvals; ++i) m.mark(c->upvals[i]);
+      break;
+    }
+    case Type::Native:
+      m.mark(static_cast<Native*>(o)->name);
+      break;
+    case Type::Box:
+      m.mark(static_cast<Box*>(o)->value);
+      break;
+    case Type::Condition: {
+      auto* c = static_cast<Condition*>(o);
+      m.mark(c->kind);
+      m.mark(c->message);
+      m.mark(c->slots);
+      m.mark(c->backtrace);
+      break;
+    }
+    case Type::Foreign: {
+      auto* f = static_cast<Foreign*>(o);
+      if (f->cls->trace) f->cls->trace(f->data, m);
+      break;
+    }
+    case Type::Free:
+    case Type::String:
+    case Type::Float:
+    case Type::Stream:
+      break;
+  }
+}
+
+void Heap::drain(Marker& m) {
+  while (!m.stack_.empty()) {
+    Object* o = m.stack_.back();
+    m.stack_.pop_back();
+    trace_children(o, m);
+  }
+}
+
+void Heap::destroy(Object* o) {
+  switch (o->type) {
+    case Type::Symbol:
+      static_cast<Symbol*>(o)->~Symbol();
+      break;
+    case Type::String:
+      static_cast<String*>(o)->~String();
+      break;
+    case Type::Vector:
+      static_cast<Vector*>(o)->~Vector();
+      break;
+    case Type::HashTable:
+      static_cast<HashTable*>(o)->~HashTable();
+      break;
+    case Type::Code: {
+      auto* c = static_cast<Code*>(o);
+      destroy_code_body(c->body);
+      c->~Code();
+      break;
+    }
+    case Type::Native: {
+      auto* n = static_cast<Native*>(o);
+      if (n->free_data) n->free_data(n->data);
+      break;
+    }
+    case Type::Stream:
+      static_cast<Stream*>(o)->~Stream();
+      break;
+    case Type::Foreign: {
+      auto* f = static_cast<Foreign*>(o);
+      if (f->cls->finalize) f->cls->finalize(f->data);
+      break;
+    }
+    default:
+      break;
+  }
+  o->type = Type::Free;
+}
+
+// Empty blocks go back to the C allocator, so a burst of garbage does not pin memory.
+void Heap::sweep() {
+  size_t live = 0;
+  for (auto& head : free_) head = nullptr;
+  size_t kept_blocks = 0;
+  for (Block& b : blocks_) {
+    size_t slot = static_cast<size_t>(b.size_class + 1) * 16;
+    FreeSlot* head = free_[b.size_class];
+    FreeSlot* block_head = head;
+    size_t block_live = 0;
+    for (size_t off = (kBlockBytes / slot - 1) * slot;; off -= slot) {
+      auto* o = reinterpret_cast<Object*>(b.memory + off);
+      if (o->type != Type::Free && o->marked) {
+        o->marked = 0;
+        ++block_live;
+      } else {
+        if (o->type != Type::Free) destroy(o);
+        auto* s = reinterpret_cast<FreeSlot*>(o);
+        s->next = block_head;
+        block_head = s;
+      }
+      if (off == 0) break;
+    }
+    if (block_live == 0) {
+      std::free(b.memory);
+      continue;
+    }
+    free_[b.size_class] = block_head;
+    live += block_live * slot;
+    blocks_[kept_blocks++] = b;
+  }
+  blocks_.resize(kept_blocks);
+  size_t kept = 0;
+  for (auto [o, bytes] : large_) {
+    if (o->marked) {
+      o->marked = 0;
+      large_[kept++] = {o, bytes};
+      live += bytes;
+    } else {
+      destroy(o);
+      std::free(o);
+    }
+  }
+  large_.resize(kept);
+  live_ = live;
+  since_gc_ = 0;
+  threshold_ = std::max<size_t>(8u << 20, live_);
+  ++collections_;
+}
+
+}  // namespace arplan

@@ -1,0 +1,475 @@
+;;;; The prelude: the Common Lisp macros every plan file relies on, written in the dialect
+;;;; itself over the evaluator's special forms (%while, block, let, ...). Loaded into every
+;;;; interpreter before user code.
+
+(defmacro defun (name lambda-list &body body)
+  (if (consp body) (if (stringp (car body)) (if (consp (cdr body)) (setq body (cdr body)))))
+  `(%defun ',name (%named-lambda ,name ,lambda-list (block ,name ,@body))))
+
+(defmacro when (test &body body) `(if ,test (progn ,@body) nil))
+(defmacro unless (test &body body) `(if ,test nil (progn ,@body)))
+
+(defmacro cond (&rest clauses)
+  (if (null clauses)
+      nil
+      (let ((clause (car clauses)))
+        (if (null (cdr clause))
+            (let ((g (gensym "c")))
+              `(let ((,g ,(car clause))) (if ,g ,g (cond ,@(cdr clauses)))))
+            `(if ,(car clause) (progn ,@(cdr clause)) (cond ,@(cdr clauses)))))))
+
+(defmacro and (&rest forms)
+  (cond ((null forms) t)
+        ((null (cdr forms)) (car forms))
+        (t `(if ,(car forms) (and ,@(cdr forms)) nil))))
+
+(defmacro or (&rest forms)
+  (cond ((null forms) nil)
+        ((null (cdr forms)) (car forms))
+        (t (let ((g (gensym "or")))
+             `(let ((,g ,(car forms))) (if ,g ,g (or ,@(cdr forms))))))))
+
+(defmacro defvar (name &optional (value nil value-p) doc)
+  (%proclaim-special name)
+  (if value-p
+      `(progn (if (boundp ',name) nil (%defparameter ',name ,value)) ',name)
+      `(progn (%proclaim-special ',name) ',name)))
+
+(defmacro defparameter (name value &optional doc)
+  (%proclaim-special name)
+  `(progn (%defparameter ',name ,value) ',name))
+
+(defmacro defconstant (name value &optional doc)
+  `(progn (%defconstant ',name ,value) ',name))
+
+(defmacro declaim (&rest specs) nil)
+(defmacro in-package (name) nil)
+
+(defmacro return (&optional value) `(return-from nil ,value))
+(defmacro prog1 (first &body body)
+  (let ((g (gensym "p")))
+    `(let ((,g ,first)) ,@body ,g)))
+(defmacro prog2 (first second &body body) `(progn ,first (prog1 ,second ,@body)))
+
+(defmacro flet (bindings &body body)
+  `(let ,(mapcar (lambda (b) `(,(car b) (%named-lambda ,(car b) ,(cadr b) (block ,(car b) ,@(cddr b)))))
+                 bindings)
+     ,@body))
+
+(defmacro labels (bindings &body body)
+  `(let ,(mapcar (lambda (b) (list (car b) nil)) bindings)
+     ,@(mapcar (lambda (b)
+                 `(setq ,(car b) (%named-lambda ,(car b) ,(cadr b) (block ,(car b) ,@(cddr b)))))
+               bindings)
+     ,@body))
+
+(defmacro macrolet (bindings &body body)
+  (error "macrolet is not supported; use defmacro at top level"))
+
+;;; Places. A setf expander is a function of (argument-forms value-form) returning the form
+;;; that stores; it is kept on the accessor's plist.
+(defun %setf-expander (accessor) (get accessor '%setf-expander))
+(defmacro define-setf-expander* (accessor lambda-list value &body body)
+  `(progn (%put ',accessor '%setf-expander
+                (lambda (%args ,value) (destructuring-bind ,lambda-list %args ,@body)))
+          ',accessor))
+(defmacro defsetf (accessor updater)
+  ;; Short form: (setf (accessor args...) v) becomes (updater args... v), which returns v.
+  `(define-setf-expander* ,accessor (&rest args) v (append (list ',updater) args (list v))))
+
+(defun %expand-setf (place value)
+  (cond ((symbolp place) `(setq ,place ,value))
+        ((and (consp place) (%setf-expander (car place)))
+         (funcall (%setf-expander (car place)) (cdr place) value))
+        ((and (consp place) (macro-function (car place)))
+         (%expand-setf (macroexpand-1 place) value))
+        (t (error "setf: ~s is not a place this Lisp knows how to set" place))))
+
+(defmacro setf (&rest pairs)
+  (cond ((null pairs) nil)
+        ((null (cddr pairs)) (%expand-setf (car pairs) (cadr pairs)))
+        (t `(progn ,@(let ((forms nil))
+                       (%while pairs
+                         (setq forms (cons (%expand-setf (car pairs) (cadr pairs)) forms))
+                         (setq pairs (cddr pairs)))
+                       (reverse forms))))))
+
+(defmacro psetq (&rest pairs)
+  (let ((temps nil) (sets nil))
+    (%while pairs
+      (let ((g (gensym "ps")))
+        (setq temps (cons (list g (cadr pairs)) temps))
+        (setq sets (cons `(setq ,(car pairs) ,g) sets)))
+      (setq pairs (cddr pairs)))
+    `(let ,(reverse temps) ,@(reverse sets) nil)))
+
+(define-setf-expander* car (x) v (let ((g (gensym "v"))) `(let ((,g ,v)) (rplaca ,x ,g) ,g)))
+(define-setf-expander* cdr (x) v (let ((g (gensym "v"))) `(let ((,g ,v)) (rplacd ,x ,g) ,g)))
+(define-setf-expander* first (x) v `(setf (car ,x) ,v))
+(define-setf-expander* rest (x) v `(setf (cdr ,x) ,v))
+(define-setf-expander* second (x) v `(setf (car (cdr ,x)) ,v))
+(define-setf-expander* third (x) v `(setf (car (cddr ,x)) ,v))
+(define-setf-expander* cadr (x) v `(setf (car (cdr ,x)) ,v))
+(define-setf-expander* cddr (x) v `(setf (cdr (cdr ,x)) ,v))
+(define-setf-expander* caar (x) v `(setf (car (car ,x)) ,v))
+(define-setf-expander* nth (n x) v `(setf (car (nthcdr ,n ,x)) ,v))
+(define-setf-expander* symbol-value (s) v `(set ,s ,v))
+(define-setf-expander* gethash (key table &optional default) v `(%puthash ,key ,table ,v))
+(define-setf-expander* get (sym indicator &optional default) v `(%put ,sym ,indicator ,v))
+(define-setf-expander* aref (array &rest indices) v `(%aset ,array ,@indices ,v))
+(define-setf-expander* svref (array index) v `(%aset ,array ,index ,v))
+(define-setf-expander* elt (seq index) v `(%setelt ,seq ,index ,v))
+(define-setf-expander* char (s index) v `(%aset ,s ,index ,v))
+(define-setf-expander* schar (s index) v `(%aset ,s ,index ,v))
+(define-setf-expander* getf (place indicator &optional default) v
+  (let ((g (gensym "v")))
+    `(let ((,g ,v)) (setf ,place (%putf ,place ,indicator ,g)) ,g)))
+
+(defmacro incf (place &optional (delta 1)) `(setf ,place (+ ,place ,delta)))
+(defmacro decf (place &optional (delta 1)) `(setf ,place (- ,place ,delta)))
+(defmacro push (item place) `(setf ,place (cons ,item ,place)))
+(defmacro pushnew (item place &rest keys) `(setf ,place (adjoin ,item ,place ,@keys)))
+(defmacro pop (place)
+  (let ((g (gensym "l")))
+    `(let ((,g ,place)) (prog1 (car ,g) (setf ,place (cdr ,g))))))
+
+;;; Conditionals on values.
+(defmacro case (key &rest clauses)
+  (let ((g (gensym "k")))
+    `(let ((,g ,key))
+       (cond ,@(mapcar (lambda (c)
+                         (let ((keys (car c)))
+                           (cond ((or (eq keys t) (eq keys 'otherwise)) `(t ,@(cdr c)))
+                                 ((listp keys) `((member ,g ',keys) ,@(cdr c)))
+                                 (t `((eql ,g ',keys) ,@(cdr c))))))
+                       clauses)))))
+
+(defmacro ecase (key &rest clauses)
+  (let ((g (gensym "k")))
+    `(let ((,g ,key))
+       (case ,g ,@clauses
+         (otherwise (error "ecase: ~s fell through; expected one of ~s" ,g
+                           ',(apply #'append (mapcar (lambda (c) (if (listp (car c)) (car c) (list (car c)))) clauses))))))))
+
+(defmacro typecase (key &rest clauses)
+  (let ((g (gensym "k")))
+    `(let ((,g ,key))
+       (cond ,@(mapcar (lambda (c)
+                         (if (or (eq (car c) t) (eq (car c) 'otherwise))
+                             `(t ,@(cdr c))
+                             `((typep ,g ',(car c)) ,@(cdr c))))
+                       clauses)))))
+
+;;; Iteration.
+(defmacro dolist (spec &body body)
+  (let ((tail (gensym "tail")))
+    (destructuring-bind (var list &optional result) spec
+      `(block nil
+         (let ((,tail ,list))
+           (%while ,tail
+             (let ((,var (car ,tail))) ,@body)
+             (setq ,tail (cdr ,tail)))
+           ,(if result `(let ((,var nil)) ,result) nil))))))
+
+(defmacro dotimes (spec &body body)
+  (let ((limit (gensym "limit")))
+    (destructuring-bind (var count &optional result) spec
+      `(block nil
+         (let ((,limit ,count) (,var 0))
+           (%while (< ,var ,limit)
+             ,@body
+             (setq ,var (1+ ,var)))
+           ,result)))))
+
+(defun %do-expansion (specs end body sequential)
+  (let ((bindings (mapcar (lambda (s) (if (consp s) (list (car s) (cadr s)) (list s nil))) specs))
+        (steps (apply #'append
+                      (mapcar (lambda (s) (if (and (consp s) (cddr s)) (list (car s) (caddr s)) nil))
+                              specs))))
+    `(block nil
+       (,(if sequential 'let* 'let) ,bindings
+        (%while (not ,(car end))
+          ,@body
+          (,(if sequential 'setq 'psetq) ,@steps))
+        ,@(cdr end)))))
+
+(defmacro do (specs end &body body) (%do-expansion specs end body nil))
+(defmacro do* (specs end &body body) (%do-expansion specs end body t))
+
+;;; Errors.
+(defmacro ignore-errors (&body body)
+  (let ((c (gensym "c")))
+    `(handler-case (progn ,@body) (error (,c) (values nil ,c)))))
+
+(defmacro assert (test &optional places message &rest args)
+  `(unless ,test
+     ,(if message
+          `(error ,message ,@args)
+          `(error "assertion failed: ~s" ',test))))
+
+(defmacro check-type (place type &optional description)
+  `(unless (typep ,place ',type)
+     (error 'type-error :format-control "type error: ~s is ~s, not of type ~s"
+            :format-arguments (list ',place ,place ',type))))
+
+;; (define-condition name (parents) ((slot :initarg :k :reader r :initform f) ...) (:report fn))
+(defmacro define-condition (name parents slots &rest options)
+  (let ((report (cadr (assoc :report options))))
+    `(progn
+       (%define-condition-type ',name ',parents)
+       ,@(apply #'append
+                (mapcar (lambda (slot)
+                          (let* ((spec (if (consp slot) slot (list slot)))
+                                 (initarg (or (getf (cdr spec) :initarg)
+                                              (intern (concatenate 'string ":" (symbol-name (car spec))))))
+                                 (reader (or (getf (cdr spec) :reader) (getf (cdr spec) :accessor))))
+                            (if reader
+                                (list `(defun ,reader (c) (condition-slot c ,initarg)))
+                                nil)))
+                        slots))
+       ,@(if report
+             (list `(%put ',name '%condition-report
+                          ,(if (stringp report)
+                               `(lambda (c) ,report)
+                               `(lambda (c) (with-output-to-string (s) (funcall ,report c s)))))))
+       ',name)))
+
+;;; Types.
+(defun typep (x type)
+  (cond ((eq type t) t)
+        ((null type) nil)
+        ((consp type)
+         (let ((op (car type)))
+           (cond ((eq op 'or) (some (lambda (ty) (typep x ty)) (cdr type)))
+                 ((eq op 'and) (every (lambda (ty) (typep x ty)) (cdr type)))
+                 ((eq op 'not) (not (typep x (cadr type))))
+                 ((eq op 'member) (if (member x (cdr type)) t nil))
+                 ((eq op 'eql) (eql x (cadr type)))
+                 ((eq op 'satisfies) (if (funcall (cadr type) x) t nil))
+                 ((member op '(integer float real number)) (typep x op))
+                 (t (error "typep: unknown type specifier ~s" type)))))
+        (t (case type
+             ((integer fixnum) (integerp x))
+             (float (floatp x))
+             ((real number rational) (numberp x))
+             (string (stringp x))
+             (character (characterp x))
+             (symbol (symbolp x))
+             (keyword (keywordp x))
+             (list (listp x))
+             (cons (consp x))
+             (null (null x))
+             (atom (atom x))
+             (boolean (or (eq x t) (null x)))
+             ((vector simple-vector array sequence) (if (eq type 'sequence) (or (listp x) (vectorp x) (stringp x)) (vectorp x)))
+             (hash-table (hash-table-p x))
+             (function (functionp x))
+             (otherwise
+              (cond ((conditionp x) (%condition-typep x type))
+                    ((and (vectorp x) (> (length x) 1) (eq (aref x 0) '%struct)) (eq (aref x 1) type))
+                    (t nil)))))))
+
+;;; Multiple values.
+(defmacro nth-value (n form) `(nth ,n (multiple-value-list ,form)))
+(defmacro multiple-value-setq (vars form)
+  (let ((temps (mapcar (lambda (v) (gensym "mv")) vars)))
+    `(multiple-value-bind ,temps ,form
+       ,@(mapcar (lambda (v g) `(setq ,v ,g)) vars temps)
+       ,(car temps))))
+(defmacro multiple-value-prog1 (first &body body)
+  (let ((g (gensym "vals")))
+    `(let ((,g (multiple-value-list ,first))) ,@body (values-list ,g))))
+
+;;; Output.
+(defmacro with-output-to-string (spec &body body)
+  (let ((var (car spec)))
+    `(let ((,var (make-string-output-stream)))
+       (let ((*standard-output* ,var)) ,@body)
+       (get-output-stream-string ,var))))
+
+(defmacro with-input-from-string (spec &body body)
+  `(let ((,(car spec) (make-string-input-stream ,(cadr spec)))) ,@body))
+
+;;; Structures: (defstruct name slot (slot default) ...) gives make-NAME with keyword
+;;; arguments, NAME-p, copy-NAME and a setf-able NAME-SLOT accessor per slot. Instances are
+;;; vectors tagged with the structure name.
+(defmacro defstruct (name-and-options &rest slots)
+  (let* ((name (if (consp name-and-options) (car name-and-options) name-and-options))
+         (sname (symbol-name name))
+         (slots (if (stringp (car slots)) (cdr slots) slots))
+         (specs (mapcar (lambda (s) (if (consp s) s (list s nil))) slots))
+         (index 0))
+    `(progn
+       (defun ,(intern (concatenate 'string "make-" sname))
+           (&key ,@(mapcar (lambda (s) (list (car s) (cadr s))) specs))
+         (vector '%struct ',name ,@(mapcar #'car specs)))
+       (defun ,(intern (concatenate 'string sname "-p")) (x)
+         (and (vectorp x) (> (length x) 1) (eq (aref x 0) '%struct) (eq (aref x 1) ',name)))
+       (defun ,(intern (concatenate 'string "copy-" sname)) (x) (copy-seq x))
+       ,@(apply #'append
+                (mapcar (lambda (s)
+                          (let ((accessor (intern (concatenate 'string sname "-" (symbol-name (car s)))))
+                                (i (+ 2 index)))
+                            (setq index (1+ index))
+                            (list `(defun ,accessor (x) (aref x ,i))
+                                  `(define-setf-expander* ,accessor (x) v `(%aset ,x ,,i ,v)))))
+                        specs))
+       ',name)))
+
+;;; loop: the common clauses: for/as (in on across from to below downto by = then), repeat,
+;;; with, while, until, when/if/unless, do, collect/append/nconc/sum/count/maximize/minimize
+;;; (with into), return, always/never/thereis, initially/finally.
+(defun %loop-keyword-p (x names)
+  (and (symbolp x) x (member (symbol-name x) names :test #'string=)))
+
+(defmacro loop (&rest clauses)
+  (if (and clauses (not (symbolp (car clauses))))
+      `(block nil (%while t ,@clauses))
+      (%loop-expand clauses)))
+
+(defun %loop-expand (clauses)
+  (let ((bindings nil) (pre-tests nil) (steps nil) (body nil) (finally nil) (initially nil)
+        (result-var nil) (result-kind nil) (result-form nil) (post-steps nil)
+        (main-clauses '("do" "collect" "collecting" "append" "appending" "nconc" "nconcing"
+                        "sum" "summing" "count" "counting" "maximize" "maximizing" "minimize"
+                        "minimizing" "when" "if" "unless" "return" "always" "never" "thereis"
+                        "while" "until" "for" "as" "repeat" "with" "finally" "initially" "and"
+                        "else" "end")))
+    (labels ((next () (pop clauses))
+             (peek-is (&rest names) (%loop-keyword-p (car clauses) names))
+             (accumulator (kind into)
+               (let ((var (or into (or result-var (setq result-var (gensym "acc"))))))
+                 (unless into (setq result-kind kind))
+                 (when (and into (not (assoc into bindings)))
+                   (push (list into (if (member kind '("sum" "count") :test #'string=) 0 nil)) bindings))
+                 var))
+             (accumulate (kind form into)
+               (let ((var (accumulator kind into)))
+                 (cond ((member kind '("collect" "collecting") :test #'string=)
+                        `(setq ,var (append ,var (list ,form))))
+                       ((member kind '("append" "appending" "nconc" "nconcing") :test #'string=)
+                        `(setq ,var (append ,var ,form)))
+                       ((member kind '("sum" "summing") :test #'string=)
+                        `(setq ,var (+ (or ,var 0) ,form)))
+                       ((member kind '("count" "counting") :test #'string=)
+                        `(when ,form (setq ,var (+ (or ,var 0) 1))))
+                       ((member kind '("maximize" "maximizing") :test #'string=)
+                        (let ((g (gensym "x"))) `(let ((,g ,form)) (when (or (null ,var) (> ,g ,var)) (setq ,var ,g)))))
+                       ((member kind '("minimize" "minimizing") :test #'string=)
+                        (let ((g (gensym "x"))) `(let ((,g ,form)) (when (or (null ,var) (< ,g ,var)) (setq ,var ,g))))))))
+             (parse-action ()
+               (let ((word (symbol-name (next))))
+                 (cond ((string= word "do")
+                        (let ((forms nil))
+                          (%while (and clauses (consp (car clauses))) (push (next) forms))
+                          `(progn ,@(reverse forms))))
+                       ((member word '("when" "if" "unless") :test #'string=)
+                        (let* ((test (next))
+                               (then (parse-action))
+                               (else (when (peek-is "else") (next) (parse-action))))
+                          (%while (peek-is "and") (next) (setq then `(progn ,then ,(parse-action))))
+                          (when (peek-is "end") (next))
+                          (if (string= word "unless")
+                              `(if ,test ,else ,then)
+                              `(if ,test ,then ,else))))
+                       ((string= word "return")
+                        `(return-from nil ,(next)))
+                       ((string= word "always") `(unless ,(next) (return-from nil nil)))
+                       ((string= word "never") `(when ,(next) (return-from nil nil)))
+                       ((string= word "thereis") (let ((g (gensym "x"))) `(let ((,g ,(next))) (when ,g (return-from nil ,g)))))
+                       (t (let* ((form (next))
+                                 (into (when (peek-is "into") (next) (next))))
+                            (accumulate word form into)))))))
+      (%while clauses
+        (let ((word (if (symbolp (car clauses)) (symbol-name (car clauses)) nil)))
+          (cond
+            ((null word) (error "loop: unexpected ~s" (car clauses)))
+            ((member word '("for" "as") :test #'string=)
+             (next)
+             (let ((var (next)) (how (symbol-name (next))))
+               (cond
+                 ((string= how "in")
+                  (let ((tail (gensym "tail")))
+                    (push (list tail (next)) bindings)
+                    (push (list var nil) bindings)
+                    (push `(when (null ,tail) (return-from %loop-body nil)) pre-tests)
+                    (push `(setq ,var (car ,tail)) pre-tests)
+                    (push `(setq ,tail (cdr ,tail)) post-steps)))
+                 ((string= how "on")
+                  (push (list var (next)) bindings)
+                  (push `(when (atom ,var) (return-from %loop-body nil)) pre-tests)
+                  (push `(setq ,var (cdr ,var)) post-steps))
+                 ((string= how "across")
+                  (let ((vec (gensym "vec")) (i (gensym "i")))
+                    (push (list vec (next)) bindings)
+                    (push (list i 0) bindings)
+                    (push (list var nil) bindings)
+                    (push `(when (>= ,i (length ,vec)) (return-from %loop-body nil)) pre-tests)
+                    (push `(setq ,var (aref ,vec ,i)) pre-tests)
+                    (push `(setq ,i (1+ ,i)) post-steps)))
+                 ((string= how "=")
+                  (let ((init (next)))
+                    (if (peek-is "then")
+                        (progn (next)
+                               (let ((then (next)) (first (gensym "first")))
+                                 (push (list var nil) bindings)
+                                 (push (list first t) bindings)
+                                 (push `(setq ,var (if ,first ,init ,then)) pre-tests)
+                                 (push `(setq ,first nil) pre-tests)))
+                        (progn (push (list var nil) bindings)
+                               (push `(setq ,var ,init) pre-tests)))))
+                 ((member how '("from" "upfrom" "downfrom") :test #'string=)
+                  (let ((start (next)) (limit nil) (inclusive t) (step 1)
+                        (down (string= how "downfrom")))
+                    (%while (peek-is "to" "upto" "below" "downto" "above" "by")
+                      (let ((k (symbol-name (next))))
+                        (cond ((string= k "by") (setq step (next)))
+                              (t (setq limit (next))
+                                 (when (member k '("below" "above") :test #'string=) (setq inclusive nil))
+                                 (when (member k '("downto" "above") :test #'string=) (setq down t))))))
+                    (let ((lim (gensym "limit")) (by (gensym "by")))
+                      (push (list var start) bindings)
+                      (push (list by step) bindings)
+                      (when limit
+                        (push (list lim limit) bindings)
+                        (push `(when (,(if down (if inclusive '< '<=) (if inclusive '> '>=)) ,var ,lim)
+                                 (return-from %loop-body nil))
+                              pre-tests))
+                      (push `(setq ,var (,(if down '- '+) ,var ,by)) post-steps))))
+                 (t (error "loop: unsupported for clause ~a" how)))))
+            ((string= word "repeat")
+             (next)
+             (let ((n (gensym "n")))
+               (push (list n (next)) bindings)
+               (push `(when (<= ,n 0) (return-from %loop-body nil)) pre-tests)
+               (push `(setq ,n (1- ,n)) pre-tests)))
+            ((string= word "with")
+             (next)
+             (let ((var (next)))
+               (push (list var (when (peek-is "=") (next) (next))) bindings)))
+            ((string= word "while")
+             (next)
+             (push `(unless ,(next) (return-from %loop-body nil)) body))
+            ((string= word "until")
+             (next)
+             (push `(when ,(next) (return-from %loop-body nil)) body))
+            ((string= word "finally")
+             (next)
+             (if (peek-is "return")
+                 (progn (next) (setq result-form (next)))
+                 (%while (and clauses (consp (car clauses))) (push (next) finally))))
+            ((string= word "initially")
+             (next)
+             (%while (and clauses (consp (car clauses))) (push (next) initially)))
+            (t (push (parse-action) body)))))
+      (when result-var (push (list result-var (if (member result-kind '("sum" "summing" "count" "counting") :test #'string=) 0 nil)) bindings))
+      `(block nil
+         (let* ,(reverse bindings)
+           ,@(reverse initially)
+           (block %loop-body
+             (%while t
+               ,@(reverse pre-tests)
+               ,@(reverse body)
+               ,@(reverse post-steps)))
+           ,@(reverse finally)
+           ,(or result-form result-var))))))
