@@ -500,10 +500,10 @@ Value Analyzer::expand_quasiquote(Value form, int depth) {
   Value head = car(form);
   if (head == Value::object(rt.sym.unquote)) {
     if (depth == 1) return car(cdr(form));
-    return rt.list({Value::object(rt.intern("list")), q(head), expand_quasiquote(car(cdr(form)), depth - 1)});
+    return rt.list({Value::object(rt.intern("%qq-list")), q(head), expand_quasiquote(car(cdr(form)), depth - 1)});
   }
   if (head == Value::object(rt.sym.quasiquote))
-    return rt.list({Value::object(rt.intern("list")), q(head), expand_quasiquote(car(cdr(form)), depth + 1)});
+    return rt.list({Value::object(rt.intern("%qq-list")), q(head), expand_quasiquote(car(cdr(form)), depth + 1)});
   // Build (append part1 part2 ...), one part per element.
   std::vector<Value> parts;
   Value p = form;
@@ -517,13 +517,13 @@ Value Analyzer::expand_quasiquote(Value form, int depth) {
     if (item.is_cons() && car(item) == Value::object(rt.sym.unquote_splicing) && depth == 1) {
       parts.push_back(car(cdr(item)));
     } else {
-      parts.push_back(rt.list({Value::object(rt.intern("list")), expand_quasiquote(item, depth)}));
+      parts.push_back(rt.list({Value::object(rt.intern("%qq-list")), expand_quasiquote(item, depth)}));
     }
   }
   if (!p.is_nil()) parts.push_back(q(p));
   Value call = Value::nil();
   for (size_t i = parts.size(); i-- > 0;) call = rt.cons(parts[i], call);
-  return rt.cons(Value::object(rt.intern("append")), call);
+  return rt.cons(Value::object(rt.intern("%qq-append")), call);
 }
 
 Value macroexpand_1(Ctx& cx, Value form, bool* expanded) {

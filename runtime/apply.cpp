@@ -195,10 +195,10 @@ void bind_lambda_list(Ctx& cx, Value* fp, const LambdaList& ll, const Value* arg
     if ((nargs - i) % 2 != 0) pattern_error(cx, pos, "odd number of keyword arguments");
     bool allow_other = ll.allow_other_keys;
     for (int k = i; k < nargs; k += 2)
-      if (symbol_name(args[k]) == ":allow-other-keys" && args[k + 1].truthy()) allow_other = true;
+      if (args[k] == cx.rt.keyword("allow-other-keys") && args[k + 1].truthy()) allow_other = true;
     if (!allow_other) {
       for (int k = i; k < nargs; k += 2) {
-        bool known = symbol_name(args[k]) == ":allow-other-keys";
+        bool known = args[k] == cx.rt.keyword("allow-other-keys");
         for (const Param& p : ll.keys) known = known || p.keyword == args[k];
         if (!known)
           pattern_error(cx, pos, "unknown keyword argument " + print_to_string(cx, args[k], true));

@@ -137,8 +137,8 @@ Value make_condition_from(Ctx& cx, Value type, const Value* initargs, int n) {
   std::string message;
   Value control, fargs;
   for (int i = 0; i + 1 < n; i += 2) {
-    if (symbol_name(initargs[i]) == ":format-control") control = initargs[i + 1];
-    if (symbol_name(initargs[i]) == ":format-arguments") fargs = initargs[i + 1];
+    if (initargs[i] == cx.rt.keyword("format-control")) control = initargs[i + 1];
+    if (initargs[i] == cx.rt.keyword("format-arguments")) fargs = initargs[i + 1];
   }
   if (control.is(Type::String)) {
     std::vector<Value> items = list_to_vector(cx, fargs);
@@ -219,6 +219,23 @@ Value native_load(Ctx& cx, const Value* args, int) {
 Value native_yield(Ctx& cx, const Value*, int) {
   Fiber::yield(cx);
   return Value::nil();
+}
+
+// Quasiquote expands into these rather than list/append, which a Lisp-1 lets code shadow
+// (a macro with a parameter named list is common).
+Value native_qq_list(Ctx& cx, const Value* args, int nargs) {
+  return vector_to_list(cx.rt, args, static_cast<size_t>(nargs));
+}
+
+Value native_qq_append(Ctx& cx, const Value* args, int nargs) {
+  if (nargs == 0) return Value::nil();
+  StackMark mark(cx);
+  Value& result = cx.push(args[nargs - 1]);
+  for (int i = nargs - 1; i-- > 0;) {
+    std::vector<Value> items = list_to_vector(cx, args[i]);
+    for (size_t j = items.size(); j-- > 0;) result = cx.rt.cons(items[j], result);
+  }
+  return result;
 }
 
 Value native_gc(Ctx& cx, const Value*, int) {
@@ -305,6 +322,8 @@ void install_evaluator(Runtime& rt) {
   rt.define_native("load", native_load, 1, "(load \"file.rpl\") evaluates a file.");
   rt.define_native("yield", native_yield, 0,
                    "(yield) suspends the current task fiber; the scheduler resumes it later.");
+  rt.define_native("%qq-list", native_qq_list, Arity::at_least(0), "Quasiquote's list.");
+  rt.define_native("%qq-append", native_qq_append, Arity::at_least(0), "Quasiquote's append.");
   rt.define_native("gc", native_gc, 0, "(gc) collects garbage now; returns the live heap bytes.");
 }
 

@@ -19,21 +19,28 @@ std::string frame_name(Ctx& cx, Value fn) {
 }
 }  // namespace
 
+// Consecutive identical frames (a deep recursion) collapse into one line with a count.
 Value capture_backtrace(Ctx& cx) {
-  constexpr size_t kMaxFrames = 40;  // a 100,000-deep recursion prints its top, not all of it
+  constexpr size_t kMaxLines = 30;
   Runtime& rt = cx.rt;
-  Value result;
   size_t n = cx.frames.size();
-  size_t shown = n < kMaxFrames ? n : kMaxFrames;
   std::vector<std::string> lines;
-  for (size_t i = 0; i < shown; ++i) {
+  size_t i = 0;
+  while (i < n && lines.size() < kMaxLines) {
     const Frame& f = cx.frames[n - 1 - i];
+    size_t repeat = 1;
+    while (i + repeat < n && cx.frames[n - 1 - i - repeat].fn == f.fn &&
+           cx.frames[n - 1 - i - repeat].call_site == f.call_site)
+      ++repeat;
     std::string line = frame_name(cx, f.fn);
     if (f.call_site && f.call_site->known()) line += " (" + to_string(*f.call_site) + ")";
+    if (repeat > 1) line += " [" + std::to_string(repeat) + " times]";
     lines.push_back(std::move(line));
+    i += repeat;
   }
-  if (n > shown) lines.push_back("... " + std::to_string(n - shown) + " more frames");
-  for (size_t i = lines.size(); i-- > 0;) result = rt.cons(rt.make_string(lines[i]), result);
+  if (i < n) lines.push_back("... " + std::to_string(n - i) + " more frames");
+  Value result;
+  for (size_t k = lines.size(); k-- > 0;) result = rt.cons(rt.make_string(lines[k]), result);
   return result;
 }
 

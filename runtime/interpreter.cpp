@@ -183,6 +183,7 @@ std::string Interpreter::print(const Handle& h, bool escape) {
 std::vector<std::string> Interpreter::complete(std::string_view prefix) const {
   std::vector<std::string> out;
   for (auto& [name, sym] : rt_->symbol_table()) {
+    if (name.empty()) continue;
     if (name.compare(0, prefix.size(), prefix) != 0) continue;
     if (name[0] == '%' && (prefix.empty() || prefix[0] != '%')) continue;  // internals
     bool useful = !sym->value.is_unbound() || is_function(sym->macro) || sym->special_form ||

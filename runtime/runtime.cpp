@@ -176,23 +176,29 @@ Runtime::~Runtime() {
   main_.reset();
 }
 
+// Keywords are keyed ":name" in the table but named "name", as (symbol-name :test) is "test".
 Symbol* Runtime::intern(std::string_view name) {
+  if (name.size() > 1 && name[0] == ':') return keyword(name).as<Symbol>();
   auto it = symbols_.find(std::string(name));
   if (it != symbols_.end()) return it->second;
   auto* sym_obj = heap_.make<Symbol>(Type::Symbol);
   sym_obj->name = std::string(name);
   sym_obj->flags |= Symbol::kInterned;
-  if (!name.empty() && name[0] == ':') {
-    sym_obj->flags |= Symbol::kKeyword | Symbol::kConstant;
-    sym_obj->value = Value::object(sym_obj);
-  }
   symbols_.emplace(sym_obj->name, sym_obj);
   return sym_obj;
 }
 
 Value Runtime::keyword(std::string_view name) {
-  if (!name.empty() && name[0] == ':') return Value::object(intern(name));
-  return Value::object(intern(":" + std::string(name)));
+  if (!name.empty() && name[0] == ':') name.remove_prefix(1);
+  std::string key = ":" + std::string(name);
+  auto it = symbols_.find(key);
+  if (it != symbols_.end()) return Value::object(it->second);
+  auto* sym_obj = heap_.make<Symbol>(Type::Symbol);
+  sym_obj->name = std::string(name);
+  sym_obj->flags |= Symbol::kInterned | Symbol::kKeyword | Symbol::kConstant;
+  sym_obj->value = Value::object(sym_obj);
+  symbols_.emplace(key, sym_obj);
+  return Value::object(sym_obj);
 }
 
 Value Runtime::make_symbol(std::string_view name) {
