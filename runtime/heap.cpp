@@ -13,9 +13,10 @@ void destroy_code_body(CodeBody* body);  // eval side; frees a lambda's node tre
 Heap::Heap() = default;
 
 Heap::~Heap() {
+  sync_bump_limits();
   for (Block& b : blocks_) {
     size_t slot = static_cast<size_t>(b.size_class + 1) * 16;
-    for (size_t off = 0; off + slot <= kBlockBytes; off += slot) {
+    for (size_t off = 0; off + slot <= b.initialized; off += slot) {
       auto* o = reinterpret_cast<Object*>(b.memory + off);
       if (o->type != Type::Free) destroy(o);
     }
@@ -30,12 +31,19 @@ Heap::~Heap() {
 void* Heap::allocate(size_t bytes) {
   if (bytes > 256) return allocate_large(bytes);
   int cls = static_cast<int>((bytes + 15) / 16) - 1;
-  if (!free_[cls]) refill(cls);
-  FreeSlot* s = free_[cls];
-  free_[cls] = s->next;
-  since_gc_ += static_cast<size_t>(cls + 1) * 16;
+  size_t slot = static_cast<size_t>(cls + 1) * 16;
+  since_gc_ += slot;
   last_size_class_ = static_cast<uint8_t>(cls);
-  return s;
+  if (FreeSlot* s = free_[cls]) {
+    free_[cls] = s->next;
+    return s;
+  }
+  if (bump_[cls] && bump_[cls] + slot <= bump_end_[cls]) {
+    void* p = bump_[cls];
+    bump_[cls] += slot;
+    return p;
+  }
+  return allocate_from_new_block(cls);
 }
 
 void* Heap::allocate_large(size_t bytes) {
@@ -47,20 +55,22 @@ void* Heap::allocate_large(size_t bytes) {
   return p;
 }
 
-void Heap::refill(int cls) {
+void* Heap::allocate_from_new_block(int cls) {
+  sync_bump_limits();
   char* mem = static_cast<char*>(std::malloc(kBlockBytes));
   if (!mem) throw std::bad_alloc();
-  blocks_.push_back({mem, cls});
   size_t slot = static_cast<size_t>(cls + 1) * 16;
-  FreeSlot* head = free_[cls];
-  for (size_t off = (kBlockBytes / slot - 1) * slot;; off -= slot) {
-    auto* s = reinterpret_cast<FreeSlot*>(mem + off);
-    s->header.type = Type::Free;
-    s->next = head;
-    head = s;
-    if (off == 0) break;
-  }
-  free_[cls] = head;
+  blocks_.push_back({mem, cls, 0});
+  bump_block_[cls] = blocks_.size() - 1;
+  bump_[cls] = mem + slot;
+  bump_end_[cls] = mem + (kBlockBytes / slot) * slot;
+  return mem;
+}
+
+// Records in each bump block how far its slots have been handed out.
+void Heap::sync_bump_limits() {
+  for (int cls = 0; cls < kNumClasses; ++cls)
+    if (bump_[cls]) blocks_[bump_block_[cls]].initialized = static_cast<size_t>(bump_[cls] - blocks_[bump_block_[cls]].memory);
 }
 
 void Heap::trace_children(Object* o, Marker& m) {
@@ -175,15 +185,20 @@ void Heap::destroy(Object* o) {
 
 // Empty blocks go back to the C allocator, so a burst of garbage does not pin memory.
 void Heap::sweep() {
+  sync_bump_limits();
   size_t live = 0;
   for (auto& head : free_) head = nullptr;
   size_t kept_blocks = 0;
+  char* bump_memory[kNumClasses];
+  for (int cls = 0; cls < kNumClasses; ++cls) {
+    bump_memory[cls] = bump_[cls] ? blocks_[bump_block_[cls]].memory : nullptr;
+  }
   for (Block& b : blocks_) {
     size_t slot = static_cast<size_t>(b.size_class + 1) * 16;
-    FreeSlot* head = free_[b.size_class];
-    FreeSlot* block_head = head;
+    FreeSlot* block_head = free_[b.size_class];
     size_t block_live = 0;
-    for (size_t off = (kBlockBytes / slot - 1) * slot;; off -= slot) {
+    for (size_t off = b.initialized; off >= slot;) {
+      off -= slot;
       auto* o = reinterpret_cast<Object*>(b.memory + off);
       if (o->type != Type::Free && o->marked) {
         o->marked = 0;
@@ -191,17 +206,20 @@ void Heap::sweep() {
       } else {
         if (o->type != Type::Free) destroy(o);
         auto* s = reinterpret_cast<FreeSlot*>(o);
+        s->header.type = Type::Free;
         s->next = block_head;
         block_head = s;
       }
-      if (off == 0) break;
     }
+    bool bumping = b.memory == bump_memory[b.size_class];
     if (block_live == 0) {
+      if (bumping) bump_[b.size_class] = bump_end_[b.size_class] = nullptr;
       std::free(b.memory);
       continue;
     }
     free_[b.size_class] = block_head;
     live += block_live * slot;
+    if (bumping) bump_block_[b.size_class] = kept_blocks;
     blocks_[kept_blocks++] = b;
   }
   blocks_.resize(kept_blocks);

@@ -79,7 +79,8 @@ class Heap {
  private:
   void* allocate(size_t bytes);
   void* allocate_large(size_t bytes);
-  void refill(int size_class);
+  void* allocate_from_new_block(int size_class);
+  void sync_bump_limits();
   void drain(Marker& m);
   void sweep();
   static void destroy(Object* o);
@@ -88,14 +89,20 @@ class Heap {
     Object header;
     FreeSlot* next;
   };
+  // Slots are handed out by bumping through the newest block of each class, so memory is only
+  // touched as it is used; `initialized` is how far that has got.
   struct Block {
     char* memory;
     int size_class;
+    size_t initialized;
   };
   static constexpr int kNumClasses = 16;  // 16, 32, ..., 256 bytes
   static constexpr size_t kBlockBytes = 256 * 1024;
 
   FreeSlot* free_[kNumClasses] = {};
+  char* bump_[kNumClasses] = {};
+  char* bump_end_[kNumClasses] = {};
+  size_t bump_block_[kNumClasses] = {};  // index in blocks_ of the block being bumped through
   std::vector<Block> blocks_;
   std::vector<std::pair<Object*, size_t>> large_;
   uint8_t last_size_class_ = 0;

@@ -58,9 +58,21 @@ void Ctx::stack_overflow() {
   signal_error(*this, rt.sym.stack_exhausted, "stack exhausted: the Lisp value stack is full");
 }
 
+// Building the condition needs a little stack itself, so the check is suspended meanwhile;
+// the margin below c_stack_low is there for exactly this.
 void Ctx::c_stack_overflow() {
-  signal_error(*this, rt.sym.stack_exhausted,
-               "stack exhausted: nesting too deep (the C stack is nearly used up)");
+  uintptr_t saved = c_stack_low;
+  c_stack_low = 0;
+  Value condition;
+  try {
+    condition = make_condition(*this, Value::object(rt.sym.stack_exhausted),
+                               "stack exhausted: nesting too deep (the C stack is nearly used up)");
+  } catch (...) {
+    c_stack_low = saved;
+    throw;
+  }
+  c_stack_low = saved;
+  throw_condition(*this, condition);
 }
 
 // --- Handle

@@ -1,0 +1,8 @@
+add_executable(runtime_tests
+  embedding_test.cpp
+  fiber_test.cpp
+  gc_test.cpp
+  limits_test.cpp
+)
+target_link_libraries(runtime_tests PRIVATE arplan_interpreter GTest::gtest_main)
+gtest_discover_tests(runtime_tests DISCOVERY_TIMEOUT 60)
