@@ -1,0 +1,60 @@
+// The learning scenario of the paper's Algorithm 1, line 6: the robot stands at a base pose,
+// believes the cup is at an estimated pose, and reaches for it with one arm. The outcome says
+// whether the grasp succeeded, why not, and how long it took.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "sim/outcome.hpp"
+#include "sim/robot_spec.hpp"
+#include "sim/world_spec.hpp"
+
+namespace arplan::sim {
+
+class SimWorld;
+
+struct ScenarioInput {
+  Pose2 robot;             // theta is ignored while `face_table` holds
+  bool face_table = true;  // turn the base squarely to the nearest table edge, as in the paper
+  Vec2 cup_true;
+  Vec2 cup_estimate;
+  Arm arm = Arm::Left;
+  uint64_t seed = 0;
+};
+
+struct ScenarioOutcome {
+  bool success = false;
+  Reason reason = Reason::None;
+  std::string collided_with;
+  double duration = 0;  // simulated seconds: reach, grasp and lift
+  Pose2 robot;          // the base pose actually used
+};
+
+// Runs many episodes on one world without rebuilding it: the Simbody model and the collision
+// scene are made once, and each episode resets the world's state. Not shareable between
+// threads; make one per thread.
+class ScenarioRunner {
+ public:
+  // `cup` names the cup the scenario moves and grasps; the world's first cup when empty.
+  // Throws std::invalid_argument when the world has no such cup or does not validate.
+  explicit ScenarioRunner(const WorldSpec& world, const std::string& cup = "");
+  ~ScenarioRunner();
+  ScenarioRunner(const ScenarioRunner&) = delete;
+  ScenarioRunner& operator=(const ScenarioRunner&) = delete;
+
+  ScenarioOutcome run(const ScenarioInput& in);
+  SimWorld& world() { return *world_; }
+
+ private:
+  std::unique_ptr<SimWorld> world_;
+  std::string cup_;
+};
+
+// One episode on a fresh world: convenient, but builds the world each time.
+ScenarioOutcome execute_scenario(const WorldSpec& world, const ScenarioInput& in,
+                                 const std::string& cup = "");
+
+}  // namespace arplan::sim

@@ -1,0 +1,104 @@
+// Cells are handed out through an atomic counter, and each worker owns a ScenarioRunner (its
+// own Simbody model and collision scene), so workers share nothing but the output array,
+// to which each writes only its own cells.
+#include "sim/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "sim/scenario.hpp"
+
+namespace arplan::sim {
+
+int SuccessMap::successes() const {
+  return static_cast<int>(std::count(outcome.begin(), outcome.end(), Reason::None));
+}
+
+uint64_t cell_seed(uint64_t seed, uint64_t cell) {
+  uint64_t z = seed + 0x9E3779B97F4A7C15ull * (cell + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+SuccessMap sweep_success_map(const WorldSpec& world, const SweepRequest& rq,
+                             const SweepProgress& progress) {
+  if (!(rq.cell > 0.001) || !(rq.half_extent > 0) || !std::isfinite(rq.half_extent) ||
+      rq.half_extent / rq.cell > 2000) {
+    throw std::invalid_argument("the sweep grid needs a cell of at least 1 mm and a finite extent");
+  }
+  if (!std::isfinite(rq.cup.x) || !std::isfinite(rq.cup.y)) {
+    throw std::invalid_argument("the cup position must be finite");
+  }
+  SuccessMap map;
+  map.cup = rq.cup;
+  map.arm = rq.arm;
+  map.cell = rq.cell;
+  map.nx = map.ny = static_cast<int>(std::lround(2 * rq.half_extent / rq.cell));
+  map.origin = {rq.cup.x - rq.half_extent + rq.cell / 2, rq.cup.y - rq.half_extent + rq.cell / 2};
+  const int total = map.nx * map.ny;
+  map.outcome.assign(total, Reason::None);
+
+  int threads = rq.threads > 0 ? rq.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, 256);
+  map.threads = threads;
+  // Built here, not in the workers, so a bad world or cup name throws in the caller's thread.
+  std::vector<std::unique_ptr<ScenarioRunner>> runners;
+  for (int t = 0; t < threads; ++t) {
+    runners.push_back(std::make_unique<ScenarioRunner>(world, rq.cup_name));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  std::atomic<int> next{0}, done{0};
+  auto work = [&](ScenarioRunner& runner) {
+    constexpr int kChunk = 16;
+    for (int first = next.fetch_add(kChunk); first < total; first = next.fetch_add(kChunk)) {
+      const int last = std::min(total, first + kChunk);
+      for (int i = first; i < last; ++i) {
+        ScenarioInput in;
+        const Vec2 c = map.centre(i % map.nx, i / map.nx);
+        in.robot = {c.x, c.y, 0};
+        in.cup_true = rq.cup;
+        in.cup_estimate = {rq.cup.x + rq.estimate_offset.x, rq.cup.y + rq.estimate_offset.y};
+        in.arm = rq.arm;
+        in.seed = cell_seed(rq.seed, static_cast<uint64_t>(i));
+        map.outcome[i] = runner.run(in).reason;
+      }
+      done.fetch_add(last - first);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < threads; ++t) pool.emplace_back(work, std::ref(*runners[t]));
+  if (progress) {
+    while (done.load() < total) {
+      progress(done.load(), total);
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    progress(total, total);
+  }
+  for (std::thread& t : pool) t.join();
+  map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return map;
+}
+
+std::string success_map_csv(const SuccessMap& map) {
+  std::string out = "x,y,success,reason\n";
+  char line[96];
+  for (int iy = 0; iy < map.ny; ++iy) {
+    for (int ix = 0; ix < map.nx; ++ix) {
+      const Vec2 c = map.centre(ix, iy);
+      const Reason r = map.at(ix, iy);
+      std::snprintf(line, sizeof line, "%.4f,%.4f,%d,%s\n", c.x, c.y, r == Reason::None ? 1 : 0,
+                    r == Reason::None ? "" : reason_name(r));
+      out += line;
+    }
+  }
+  return out;
+}
+
+}  // namespace arplan::sim

@@ -1,0 +1,7 @@
+# gtest suite of the simulator layer; every test is deterministic and the suite runs in seconds.
+add_executable(sim_tests
+  kinematics_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE arplan_sim GTest::gtest_main)
+target_compile_definitions(sim_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)
