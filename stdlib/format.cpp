@@ -340,10 +340,11 @@ void Format::pad(size_t start, int64_t mincol, int64_t colinc, int64_t minpad, u
   size_t len = 0;  // in characters, not UTF-8 bytes
   for (size_t i = start; i < out_.size(); i++)
     len += (static_cast<unsigned char>(out_[i]) & 0xC0) != 0x80;
-  int64_t padding = std::max<int64_t>(minpad, 0);
-  if (colinc < 1) colinc = 1;
+  int64_t padding = std::clamp<int64_t>(minpad, 0, 1'000'000);
+  colinc = std::clamp<int64_t>(colinc, 1, 1'000'000);
   if (mincol > 1'000'000) mincol = 1'000'000;  // a typo'd width must not exhaust memory
   while (static_cast<int64_t>(len) + padding < mincol) padding += colinc;
+  padding = std::min<int64_t>(padding, 1'000'000);
   if (padding == 0) return;
   std::string fill;
   for (int64_t i = 0; i < padding; i++) put_character(fill, padchar);
@@ -456,7 +457,7 @@ Flow Format::execute(size_t i, ArgList& args, size_t* next) {
         if (n < 0 || static_cast<size_t>(n) > args.n) fail(d, "argument index out of range");
         args.pos = static_cast<size_t>(n);
       } else {
-        int64_t n = p.num(0, 1);
+        int64_t n = std::clamp<int64_t>(p.num(0, 1), 0, static_cast<int64_t>(args.n) + 1);
         int64_t to = static_cast<int64_t>(args.pos) + (d.colon ? -n : n);
         if (to < 0 || to > static_cast<int64_t>(args.n)) fail(d, "no argument left to skip to");
         args.pos = static_cast<size_t>(to);
