@@ -1,7 +1,7 @@
 // One-dimensional arrays. Every vector is adjustable and has a fill pointer: the fill pointer is
-// the size of its item vector and the array dimension its capacity, so vector-push fails only
-// when the storage is full, and vector-push-extend grows it. Strings (character arrays) take
-// the same operations.
+// the size of its item vector and, for arrays made with a fill pointer, the dimension is its
+// capacity, so vector-push fails only when the storage is full and vector-push-extend grows it.
+// Strings (character arrays) take the same operations.
 #include <string>
 
 #include "runtime/runtime.hpp"
@@ -16,6 +16,10 @@ namespace {
 inline Value t(Ctx& cx) { return Value::object(cx.rt.sym.t); }
 inline Value boolean(Ctx& cx, bool b) { return b ? t(cx) : Value::nil(); }
 inline Value count_value(size_t n) { return Value::fixnum(static_cast<int64_t>(n)); }
+
+// Object::flags bit of a vector or string made with a fill pointer or as adjustable: its
+// dimension is its capacity. Others report their length, whatever spare capacity growth left.
+constexpr uint8_t kExplicitDimension = 1;
 
 bool is_array(Value v) { return v.is(Type::Vector) || v.is(Type::String); }
 void check_array(Ctx& cx, Value v) {
@@ -64,6 +68,7 @@ Value make_array_(Ctx& cx, const Value* a, int n) {
     fill = index_arg(cx, fp);
     if (fill > dim) type_error(cx, fp, "a fill pointer no larger than the dimension");
   }
+  bool explicit_dimension = fp.truthy() || kw.get(Kw::Adjustable).truthy();
   Value contents = kw.get(Kw::InitialContents);
   if (kw.has(Kw::InitialContents) && seq_length(cx, contents) != dim) {
     signal_error(cx, cx.rt.sym.type_error,
@@ -79,6 +84,7 @@ Value make_array_(Ctx& cx, const Value* a, int n) {
       for (size_t i = 0; i < dim; ++i) d[i] = string_byte(cx, array_elt(contents, i));
     }
     d.resize(fill);
+    if (explicit_dimension) s.as_object()->flags |= kExplicitDimension;
     return s;
   }
   Value v = cx.rt.make_vector(dim, kw.get(Kw::InitialElement));
@@ -87,6 +93,7 @@ Value make_array_(Ctx& cx, const Value* a, int n) {
     for (size_t i = 0; i < dim; ++i) items[i] = array_elt(contents, i);
   }
   items.resize(fill);  // keeps the capacity: the dimension
+  if (explicit_dimension) v.as_object()->flags |= kExplicitDimension;
   return v;
 }
 
@@ -197,7 +204,8 @@ Value set_fill_pointer_(Ctx& cx, const Value* a, int) {
 }
 
 size_t dimension_of(Value v) {
-  return v.is(Type::Vector) ? v.as<Vector>()->items.capacity() : v.as<String>()->data.size();
+  if (!(v.as_object()->flags & kExplicitDimension)) return array_length(v);
+  return v.is(Type::Vector) ? v.as<Vector>()->items.capacity() : v.as<String>()->data.capacity();
 }
 
 Value array_dimension_(Ctx& cx, const Value* a, int) {
@@ -238,6 +246,7 @@ Value adjust_array_(Ctx& cx, const Value* a, int n) {
     d.reserve(dim);
     d.resize(fill, c);
   }
+  v.as_object()->flags |= kExplicitDimension;
   return v;
 }
 
