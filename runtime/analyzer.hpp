@@ -44,6 +44,7 @@ struct VarInfo {
   uint32_t slot;
   bool captured = false;
   bool mutated = false;
+  bool referenced = false;  // for block tokens: some return-from targets the block
   bool boxed() const { return captured && mutated; }
 };
 

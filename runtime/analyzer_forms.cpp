@@ -388,7 +388,8 @@ Node* Analyzer::analyze_block(Value form) {
   scope_->blocks.push_back({car(cdr(form)), node->token.var});
   node->body = analyze_progn(cdr(cdr(form)));
   scope_ = scope_->parent;
-  return node;
+  // Most blocks (every defun has one) are never returned from: run their body directly.
+  return node->token.var->referenced ? node : node->body;
 }
 
 Node* Analyzer::analyze_return_from(Value form) {
@@ -399,6 +400,7 @@ Node* Analyzer::analyze_return_from(Value form) {
     for (auto& [block_name, token] : s->blocks) {
       if (!(block_name == name)) continue;
       auto* node = make<ReturnFromNode>();
+      token->referenced = true;
       node->token.var = token;
       node->token.from = current_;
       if (token->owner != current_) {

@@ -133,7 +133,7 @@ struct Arity {
 };
 
 struct Limits {
-  size_t max_depth = 1'000'000;  // Lisp call depth before a stack-exhaustion error
+  size_t max_depth = 250'000;  // Lisp call depth before a stack-exhaustion error
   uint64_t step_budget = 0;      // function calls and loop iterations; 0 is unlimited
   size_t heap_cap = 0;           // bytes of live heap; 0 is unlimited
 };
