@@ -322,6 +322,18 @@
 (defun %loop-keyword-p (x names)
   (and (symbolp x) x (member (symbol-name x) names :test #'string=)))
 
+(defun %loop-pattern-vars (pattern)
+  (cond ((null pattern) nil)
+        ((symbolp pattern) (list pattern))
+        (t (append (%loop-pattern-vars (car pattern)) (%loop-pattern-vars (cdr pattern))))))
+
+;; Assignments that destructure `form` into `pattern`, as in (loop for (a . b) in ...).
+(defun %loop-pattern-setqs (pattern form)
+  (cond ((null pattern) nil)
+        ((symbolp pattern) (list `(setq ,pattern ,form)))
+        (t (append (%loop-pattern-setqs (car pattern) `(car ,form))
+                   (%loop-pattern-setqs (cdr pattern) `(cdr ,form))))))
+
 (defmacro loop (&rest clauses)
   (if (and clauses (not (symbolp (car clauses))))
       `(block nil (%while t ,@clauses))
@@ -386,7 +398,10 @@
             ((null word) (error "loop: unexpected ~s" (car clauses)))
             ((member word '("for" "as") :test #'string=)
              (next)
-             (let ((var (next)) (how (symbol-name (next))))
+             (let* ((pattern (next)) (how (symbol-name (next)))
+                    (var (if (consp pattern) (gensym "item") pattern)))
+               (when (consp pattern)
+                 (dolist (v (%loop-pattern-vars pattern)) (push (list v nil) bindings)))
                (cond
                  ((string= how "in")
                   (let ((tail (gensym "tail")))
@@ -436,7 +451,9 @@
                                  (return-from %loop-body nil))
                               pre-tests))
                       (push `(setq ,var (,(if down '- '+) ,var ,by)) post-steps))))
-                 (t (error "loop: unsupported for clause ~a" how)))))
+                 (t (error "loop: unsupported for clause ~a" how)))
+               (when (consp pattern)
+                 (dolist (f (%loop-pattern-setqs pattern var)) (push f pre-tests)))))
             ((string= word "repeat")
              (next)
              (let ((n (gensym "n")))
