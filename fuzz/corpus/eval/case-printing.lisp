@@ -1,0 +1,1 @@
+(list (prin1-to-string '|Foo Bar|) (princ-to-string "s") (write-to-string 1.5e20) '|a|b '\( (symbol-name :Key))

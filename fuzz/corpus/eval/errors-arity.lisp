@@ -1,0 +1,2 @@
+(defun two (a b) (list a b))
+(two 1)

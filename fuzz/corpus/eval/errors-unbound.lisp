@@ -1,0 +1,1 @@
+(progn (print 'before) undefined-var)

@@ -1,0 +1,1 @@
+(flet ((sq (x) (* x x))) (sq (sq 3)))

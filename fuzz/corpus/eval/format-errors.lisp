@@ -1,0 +1,3 @@
+(format nil "~{~a" '(1 2))
+(format nil "~d")
+(format nil "~,1000f" 1.5)

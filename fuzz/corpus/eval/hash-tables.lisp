@@ -1,0 +1,5 @@
+(let ((h (make-hash-table :test #'equal)))
+  (setf (gethash "a" h) 1 (gethash '(1 2) h) 2)
+  (remhash "a" h)
+  (list (gethash '(1 2) h) (hash-table-count h)
+        (let (ks) (maphash (lambda (k v) (push (cons k v) ks)) h) ks)))

@@ -1,0 +1,1 @@
+(multiple-value-bind (v c) (ignore-errors (car 5)) (list v (format nil "~a" c)))

@@ -1,0 +1,1 @@
+(loop for i from 1 to 10 when (evenp i) collect (* i i))

@@ -1,0 +1,1 @@
+(loop (setq x 1))

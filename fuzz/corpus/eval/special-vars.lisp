@@ -1,0 +1,3 @@
+(defvar *depth* 0)
+(defun show () *depth*)
+(list (let ((*depth* 5)) (show)) (show))

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses (clang, ASan+UBSan) and runs each in turn.
+#   fuzz/run.sh [SECONDS]   fuzz each harness for SECONDS (default 600)
+#   fuzz/run.sh --replay    run every input in fuzz/regressions/ once, through its harness
+# New corpus entries go to a scratch copy (BUILD/corpus-NAME), so the committed seeds stay
+# small; crashes go to BUILD/artifacts/. BUILD is build-fuzz, or $ARPLAN_FUZZ_BUILD.
+set -euo pipefail
+
+root="$(cd "$(dirname "$0")/.." && pwd)"
+build="${ARPLAN_FUZZ_BUILD:-$root/build-fuzz}"
+harnesses=(reader eval)
+
+if [[ ! -f "$build/build.ninja" ]]; then
+  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DARPLAN_FUZZ=ON -DARPLAN_BUILD_SIM=OFF
+fi
+cmake --build "$build" -j2 --target reader_fuzzer eval_fuzzer
+
+if [[ "${1:-}" == "--replay" ]]; then
+  status=0
+  for h in "${harnesses[@]}"; do
+    dir="$root/fuzz/regressions/$h"
+    [[ -d "$dir" ]] || continue
+    for input in "$dir"/*; do
+      [[ -f "$input" ]] || continue
+      if "$build/bin/${h}_fuzzer" -rss_limit_mb=2048 -timeout=10 "$input" >"$build/replay.log" 2>&1; then
+        echo "ok    $h/$(basename "$input")"
+      else
+        echo "FAIL  $h/$(basename "$input")  (log: $build/replay.log)"
+        cp "$build/replay.log" "$build/replay-$h-$(basename "$input").log"
+        status=1
+      fi
+    done
+  done
+  exit $status
+fi
+
+seconds="${1:-600}"
+mkdir -p "$build/artifacts"
+status=0
+for h in "${harnesses[@]}"; do
+  scratch="$build/corpus-$h"
+  mkdir -p "$scratch"
+  log="$build/fuzz-$h.log"
+  echo "== ${h}_fuzzer for ${seconds}s (log: $log)"
+  # The scratch corpus comes first: libFuzzer writes new inputs only into the first directory.
+  if ! "$build/bin/${h}_fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
+      -max_len=4096 -workers=1 -print_final_stats=1 -dict="$root/fuzz/lisp.dict" \
+      -artifact_prefix="$build/artifacts/$h-" "$scratch" "$root/fuzz/corpus/$h" >"$log" 2>&1; then
+    status=1
+    echo "   found a failure: $(grep -m1 -E 'ERROR|SUMMARY|runtime error' "$log" || true)"
+  fi
+  execs=$(grep -m1 'stat::number_of_executed_units' "$log" | awk '{print $2}')
+  rate=$(grep -m1 'stat::average_exec_per_sec' "$log" | awk '{print $2}')
+  echo "   executions: ${execs:-?}  exec/s: ${rate:-?}  corpus: $(ls "$scratch" | wc -l) scratch entries"
+done
+exit $status
