@@ -438,8 +438,10 @@ Node* Analyzer::analyze_handler_case(Value form) {
     scope_ = scope_->parent;
     node->clauses.push_back(hc);
   }
-  for (auto& c : node->clauses)
+  for (auto& c : node->clauses) {
     if (c.has_var) targets_.push_back(&c.var);
+    node->type_specs.push_back(c.type_spec);
+  }
   return node;
 }
 
@@ -500,12 +502,18 @@ Value Analyzer::expand_quasiquote(Value form, int depth) {
     return form;
   }
   Value head = car(form);
+  // Inside a nested quasiquote the unquote stays, with its argument expanded one level out
+  // (as a list, so that ,,@x splices x's elements into the inner unquote).
   if (head == Value::object(rt.sym.unquote)) {
     if (depth == 1) return car(cdr(form));
-    return rt.list({Value::object(rt.intern("%qq-list")), q(head), expand_quasiquote(car(cdr(form)), depth - 1)});
+    return rt.list({Value::object(rt.intern("%qq-append")),
+                    rt.list({Value::object(rt.intern("%qq-list")), q(head)}),
+                    expand_quasiquote(cdr(form), depth - 1)});
   }
   if (head == Value::object(rt.sym.quasiquote))
-    return rt.list({Value::object(rt.intern("%qq-list")), q(head), expand_quasiquote(car(cdr(form)), depth + 1)});
+    return rt.list({Value::object(rt.intern("%qq-append")),
+                    rt.list({Value::object(rt.intern("%qq-list")), q(head)}),
+                    expand_quasiquote(cdr(form), depth + 1)});
   // Build (append part1 part2 ...), one part per element.
   std::vector<Value> parts;
   Value p = form;
@@ -518,6 +526,11 @@ Value Analyzer::expand_quasiquote(Value form, int depth) {
     }
     if (item.is_cons() && car(item) == Value::object(rt.sym.unquote_splicing) && depth == 1) {
       parts.push_back(car(cdr(item)));
+    } else if (depth == 2 && item.is_cons() && car(item) == Value::object(rt.sym.unquote) &&
+               car(cdr(item)).is_cons() &&
+               car(car(cdr(item))) == Value::object(rt.sym.unquote_splicing)) {
+      // ,,@x inside a nested quasiquote: one ,e per element e of x.
+      parts.push_back(rt.list({Value::object(rt.intern("%qq-unquote-each")), car(cdr(car(cdr(item))))}));
     } else {
       parts.push_back(rt.list({Value::object(rt.intern("%qq-list")), expand_quasiquote(item, depth)}));
     }

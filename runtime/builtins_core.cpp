@@ -113,7 +113,11 @@ Value native_values_list(Ctx& cx, const Value* args, int) {
   return native_values(cx, items.data(), static_cast<int>(items.size()));
 }
 
+// (throw tag form) is a macro over this, passing the list of form's values.
 Value native_throw(Ctx&, const Value* args, int) { throw NonLocalExit{false, args[0], args[1]}; }
+
+// signal: unwinds to a handler-case that handles the condition, or returns nil.
+Value native_signal(Ctx& cx, const Value* args, int nargs);
 
 Value format_message(Ctx& cx, Value control, const Value* args, int nargs) {
   Value format = cx.rt.intern("format")->value;
@@ -132,8 +136,21 @@ Value make_condition_from(Ctx& cx, Value type, const Value* initargs, int n) {
   if (!cx.rt.condition_type_p(type))
     type_error(cx, type, "a condition type (see define-condition)");
   StackMark mark(cx);
-  Value slots = vector_to_list(cx.rt, initargs, static_cast<size_t>(n));
-  cx.push(slots);
+  Value& slots = cx.push(vector_to_list(cx.rt, initargs, static_cast<size_t>(n)));
+  // Slots not given take their :initform, from the type or the nearest ancestor declaring one.
+  for (Symbol* ancestor : cx.rt.condition_lineage(type.as<Symbol>())) {
+    Value initforms;
+    for (Value p = ancestor->plist; p.is_cons() && cdr(p).is_cons(); p = cdr(cdr(p)))
+      if (symbol_name(car(p)) == "%condition-initforms") initforms = car(cdr(p));
+    for (Value p = initforms; p.is_cons(); p = cdr(p)) {
+      Value initarg = car(car(p));
+      bool given = false;
+      for (Value q = slots; q.is_cons() && cdr(q).is_cons(); q = cdr(cdr(q))) given = given || car(q) == initarg;
+      if (given) continue;
+      Value v = cx.call(cdr(car(p)), {});
+      slots = cx.rt.cons(initarg, cx.rt.cons(v, slots));
+    }
+  }
   std::string message;
   Value control, fargs;
   for (int i = 0; i + 1 < n; i += 2) {
@@ -166,12 +183,29 @@ Value native_error(Ctx& cx, const Value* args, int nargs) {
   type_error(cx, datum, "a condition, a condition type or a format string");
 }
 
+Value condition_from_designator(Ctx& cx, Symbol* default_type, const Value* args, int nargs) {
+  Value datum = args[0];
+  if (datum.is(Type::Condition)) return datum;
+  if (datum.is(Type::Symbol)) return make_condition_from(cx, datum, args + 1, nargs - 1);
+  if (!datum.is(Type::String)) type_error(cx, datum, "a condition, a condition type or a format string");
+  Value text = format_message(cx, datum, args + 1, nargs - 1);
+  return make_condition(cx, Value::object(default_type),
+                        text.is(Type::String) ? text.as<String>()->data : "");
+}
+
+Value native_signal(Ctx& cx, const Value* args, int nargs) {
+  Value c = condition_from_designator(cx, cx.rt.sym.simple_condition, args, nargs);
+  if (has_handler(cx, c)) throw_condition(cx, c);
+  return Value::nil();
+}
+
+// warn signals a warning; when nothing handles it, it prints it and returns nil.
 Value native_warn(Ctx& cx, const Value* args, int nargs) {
-  Value text = args[0].is(Type::String) ? format_message(cx, args[0], args + 1, nargs - 1)
-                                        : Value::nil();
-  std::string message = text.is(Type::String) ? text.as<String>()->data
-                                               : print_to_string(cx, args[0], false);
-  *cx.rt.errors << "WARNING: " << message << "\n";
+  Value c = condition_from_designator(cx, cx.rt.intern("simple-warning"), args, nargs);
+  if (has_handler(cx, c)) throw_condition(cx, c);
+  StackMark mark(cx);
+  cx.push(c);
+  *cx.rt.errors << "WARNING: " << condition_message(cx, c) << "\n";
   return Value::nil();
 }
 
@@ -238,6 +272,15 @@ Value native_qq_append(Ctx& cx, const Value* args, int nargs) {
   return result;
 }
 
+Value native_qq_unquote_each(Ctx& cx, const Value* args, int) {
+  StackMark mark(cx);
+  std::vector<Value> items = list_to_vector(cx, args[0]);
+  Value& result = cx.push(Value::nil());
+  for (size_t i = items.size(); i-- > 0;)
+    result = cx.rt.cons(cx.rt.list({Value::object(cx.rt.sym.unquote), items[i]}), result);
+  return result;
+}
+
 Value native_gc(Ctx& cx, const Value*, int) {
   cx.rt.collect(cx);
   return Value::fixnum(static_cast<int64_t>(cx.rt.heap().live_bytes()));
@@ -301,7 +344,9 @@ void install_evaluator(Runtime& rt) {
                    "(values a b ...) returns several values.");
   rt.define_native("values-list", native_values_list, 1,
                    "(values-list list) returns the elements of list as values.");
-  rt.define_native("throw", native_throw, 2, "(throw tag value) exits to (catch tag ...).");
+  rt.define_native("%throw", native_throw, 2, "Exits to (catch tag ...) with a list of values.");
+  rt.define_native("signal", native_signal, Arity::at_least(1),
+                   "(signal condition-or-type ...) hands a condition to an active handler, if any.");
   rt.define_native("error", native_error, Arity::at_least(1),
                    "(error \"control\" args...) or (error 'type :initarg v ...) signals an error.");
   rt.define_native("warn", native_warn, Arity::at_least(1),
@@ -324,6 +369,7 @@ void install_evaluator(Runtime& rt) {
                    "(yield) suspends the current task fiber; the scheduler resumes it later.");
   rt.define_native("%qq-list", native_qq_list, Arity::at_least(0), "Quasiquote's list.");
   rt.define_native("%qq-append", native_qq_append, Arity::at_least(0), "Quasiquote's append.");
+  rt.define_native("%qq-unquote-each", native_qq_unquote_each, 1, "Quasiquote's ,,@.");
   rt.define_native("gc", native_gc, 0, "(gc) collects garbage now; returns the live heap bytes.");
 }
 

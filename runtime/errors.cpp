@@ -92,9 +92,11 @@ std::string condition_message(Ctx& cx, Value condition) {
   auto* c = condition.as<Condition>();
   Value report = Value::nil();
   if (c->kind.is(Type::Symbol)) {
-    for (Value p = c->kind.as<Symbol>()->plist; p.is_cons() && cdr(p).is_cons();
-         p = cdr(cdr(p)))
-      if (symbol_name(car(p)) == "%condition-report") report = car(cdr(p));
+    for (Symbol* type : cx.rt.condition_lineage(c->kind.as<Symbol>())) {
+      for (Value p = type->plist; p.is_cons() && cdr(p).is_cons(); p = cdr(cdr(p)))
+        if (symbol_name(car(p)) == "%condition-report") report = car(cdr(p));
+      if (!report.is_nil()) break;
+    }
   }
   if (is_function(report)) {
     Value text = cx.call(report, {condition});

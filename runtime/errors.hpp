@@ -25,15 +25,20 @@ struct NonLocalExit {
 // What a catch site must restore so the context is as it was when the protected form began.
 struct ContextState {
   explicit ContextState(Ctx& cx)
-      : sp(cx.sp), dynamic(cx.dynamic.size()), frames(cx.frames.size()) {}
+      : sp(cx.sp),
+        dynamic(cx.dynamic.size()),
+        frames(cx.frames.size()),
+        handlers(cx.handlers.size()) {}
   void restore(Ctx& cx) const {
     cx.sp = sp;
     cx.dynamic.resize(dynamic);
     cx.frames.resize(frames);
+    cx.handlers.resize(handlers);
   }
   Value* sp;
   size_t dynamic;
   size_t frames;
+  size_t handlers;
 };
 
 // Makes a condition object of `type` with a message, capturing the current backtrace.
@@ -44,6 +49,9 @@ Value make_condition(Ctx& cx, Value type, std::string message, Value slots = Val
 std::string condition_message(Ctx& cx, Value condition);
 // "file:line:col: message" when the innermost frame's position is known, then backtrace lines.
 std::string format_error_report(Ctx& cx, Value condition);
+
+// Whether an active handler-case on cx would handle the condition.
+bool has_handler(Ctx& cx, Value condition);
 
 // The backtrace of cx's current frames, innermost first, one line per frame.
 Value capture_backtrace(Ctx& cx);

@@ -150,7 +150,11 @@ Value CatchNode::eval(Ctx& cx, Value* fp) const {
     if (e.is_block || !eql(e.tag, t)) throw;
     state.restore(cx);
     cx.pop();
-    return e.value;
+    // throw sends the list of its form's values.
+    int n = 0;
+    for (Value p = e.value; p.is_cons() && n < kMaxMultipleValues; p = cdr(p)) cx.mv[n++] = car(p);
+    cx.mv_count = n;
+    return n ? cx.mv[0] : Value::nil();
   }
 }
 
@@ -193,6 +197,13 @@ Value UnwindProtectNode::eval(Ctx& cx, Value* fp) const {
   return cx.pop();
 }
 
+bool has_handler(Ctx& cx, Value condition) {
+  for (const std::vector<Value>* specs : cx.handlers)
+    for (Value spec : *specs)
+      if (condition_matches(cx, condition, spec)) return true;
+  return false;
+}
+
 bool condition_matches(Ctx& cx, Value condition, Value spec) {
   if (spec.is_cons() && symbol_name(car(spec)) == "or") {
     for (Value p = cdr(spec); p.is_cons(); p = cdr(p))
@@ -208,7 +219,10 @@ Value HandlerCaseNode::eval(Ctx& cx, Value* fp) const {
   const HandlerClause* chosen = nullptr;
   Value condition;
   try {
-    return body->eval(cx, fp);
+    cx.handlers.push_back(&type_specs);
+    Value r = body->eval(cx, fp);
+    cx.handlers.pop_back();
+    return r;
   } catch (LispThrow& e) {
     condition = e.condition.get();
     for (const HandlerClause& c : clauses)

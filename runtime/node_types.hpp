@@ -193,6 +193,7 @@ struct HandlerClause {
 struct HandlerCaseNode : Node {
   Node* body;
   std::vector<HandlerClause> clauses;
+  std::vector<Value> type_specs;  // the clauses' types, for has_handler
   Value eval(Ctx& cx, Value* fp) const override;
 };
 

@@ -4,6 +4,7 @@
 
 #include <sys/mman.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "runtime/errors.hpp"
@@ -162,6 +163,8 @@ Runtime::Runtime(Limits lim) : limits(lim), output(&std::cout), errors(&std::cer
   cond(sym.warning, "warning", {sym.condition});
   cond(sym.simple_condition, "simple-condition", {sym.condition});
   cond(sym.error, "error", {sym.serious_condition});
+  Symbol* simple_warning;
+  cond(simple_warning, "simple-warning", {sym.simple_condition, sym.warning});
   cond(sym.simple_error, "simple-error", {sym.simple_condition, sym.error});
   cond(sym.type_error, "type-error", {sym.error});
   cond(sym.program_error, "program-error", {sym.error});
@@ -331,6 +334,8 @@ void Runtime::mark_roots(Marker& m) {
       m.mark(b.value);
     }
     for (auto& f : cx->frames) m.mark(f.fn);
+    for (auto* specs : cx->handlers)
+      for (Value v : *specs) m.mark(v);
     for (int i = 0; i < cx->mv_count && i < kMaxMultipleValues; ++i) m.mark(cx->mv[i]);
   }
 }
@@ -364,6 +369,17 @@ const std::string* Runtime::intern_file_name(std::string_view name) {
 
 void Runtime::define_condition_type(Symbol* name, std::vector<Symbol*> parents) {
   condition_parents_[name] = std::move(parents);
+}
+
+std::vector<Symbol*> Runtime::condition_lineage(Symbol* type) const {
+  std::vector<Symbol*> out{type};
+  for (size_t i = 0; i < out.size(); ++i) {
+    auto it = condition_parents_.find(out[i]);
+    if (it == condition_parents_.end()) continue;
+    for (Symbol* p : it->second)
+      if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+  }
+  return out;
 }
 
 bool Runtime::condition_type_p(Value name) const {

@@ -75,6 +75,9 @@ struct Ctx {
   Value* sp;  // next free slot
   std::vector<DynamicBinding> dynamic;
   std::vector<Frame> frames;
+  // The condition types of the handler-case forms active on this context, innermost last,
+  // so that signal and warn can tell whether anything would handle a condition.
+  std::vector<const std::vector<Value>*> handlers;
   Value mv[kMaxMultipleValues];
   int mv_count = 1;
   const Native* calling = nullptr;  // the native being called, for std::function natives
@@ -215,6 +218,8 @@ class Runtime {
 
   // --- condition types: name -> list of direct parents
   void define_condition_type(Symbol* name, std::vector<Symbol*> parents);
+  // The type and its ancestors, nearest first (each once).
+  std::vector<Symbol*> condition_lineage(Symbol* type) const;
   bool condition_type_p(Value name) const;
   bool subtype_of(Value type, Value ancestor) const;
 
