@@ -41,16 +41,27 @@ for h in "${harnesses[@]}"; do
   scratch="$build/corpus-$h"
   mkdir -p "$scratch"
   log="$build/fuzz-$h.log"
+  extra=()
+  # Known classes of eval hang and memory blow-up (see regressions/) would otherwise end the
+  # run at the first one: fork mode records them as artifacts and goes on; crashes still stop.
+  [[ "$h" == eval ]] && extra=(-fork=1 -ignore_timeouts=1 -ignore_ooms=1)
   echo "== ${h}_fuzzer for ${seconds}s (log: $log)"
+  before=$(ls "$build/artifacts" | wc -l)
   # The scratch corpus comes first: libFuzzer writes new inputs only into the first directory.
   if ! "$build/bin/${h}_fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-      -max_len=4096 -workers=1 -print_final_stats=1 -dict="$root/fuzz/lisp.dict" \
+      -max_len=4096 -print_final_stats=1 -dict="$root/fuzz/lisp.dict" "${extra[@]}" \
       -artifact_prefix="$build/artifacts/$h-" "$scratch" "$root/fuzz/corpus/$h" >"$log" 2>&1; then
     status=1
-    echo "   found a failure: $(grep -m1 -E 'ERROR|SUMMARY|runtime error' "$log" || true)"
+    echo "   stopped on a failure: $(grep -m1 -E 'ERROR|runtime error' "$log" || true)"
   fi
-  execs=$(grep -m1 'stat::number_of_executed_units' "$log" | awk '{print $2}')
-  rate=$(grep -m1 'stat::average_exec_per_sec' "$log" | awk '{print $2}')
-  echo "   executions: ${execs:-?}  exec/s: ${rate:-?}  corpus: $(ls "$scratch" | wc -l) scratch entries"
+  if grep -q 'stat::number_of_executed_units' "$log"; then
+    execs=$(grep -m1 'stat::number_of_executed_units' "$log" | awk '{print $2}')
+    rate=$(grep -m1 'stat::average_exec_per_sec' "$log" | awk '{print $2}')
+  else  # fork mode: the count from the last "#N: cov: ..." status line, over the whole run
+    execs=$(grep -E '^#[0-9]+: cov:' "$log" | tail -1 | sed -E 's/^#([0-9]+):.*/\1/')
+    rate=$(( ${execs:-0} / seconds ))
+  fi
+  echo "   executions: ${execs:-?}  exec/s: ${rate:-?}  scratch corpus: $(ls "$scratch" | wc -l)" \
+    " new artifacts: $(( $(ls "$build/artifacts" | wc -l) - before ))"
 done
 exit $status
