@@ -1,7 +1,7 @@
 // One-dimensional arrays. Every vector is adjustable and has a fill pointer: the fill pointer is
-// the size of its item vector and, for arrays made with a fill pointer, the dimension is its
-// capacity, so vector-push fails only when the storage is full and vector-push-extend grows it.
-// Strings (character arrays) take the same operations.
+// the size of its item vector, and vector-push fails only when the storage (its capacity) is
+// full, while vector-push-extend grows it. The dimension reported is the length, since growth
+// leaves spare capacity that no program asked for. Strings (character arrays) act the same.
 #include <string>
 
 #include "runtime/runtime.hpp"
@@ -16,10 +16,6 @@ namespace {
 inline Value t(Ctx& cx) { return Value::object(cx.rt.sym.t); }
 inline Value boolean(Ctx& cx, bool b) { return b ? t(cx) : Value::nil(); }
 inline Value count_value(size_t n) { return Value::fixnum(static_cast<int64_t>(n)); }
-
-// Object::flags bit of a vector or string made with a fill pointer or as adjustable: its
-// dimension is its capacity. Others report their length, whatever spare capacity growth left.
-constexpr uint8_t kExplicitDimension = 1;
 
 bool is_array(Value v) { return v.is(Type::Vector) || v.is(Type::String); }
 void check_array(Ctx& cx, Value v) {
@@ -68,7 +64,6 @@ Value make_array_(Ctx& cx, const Value* a, int n) {
     fill = index_arg(cx, fp);
     if (fill > dim) type_error(cx, fp, "a fill pointer no larger than the dimension");
   }
-  bool explicit_dimension = fp.truthy() || kw.get(Kw::Adjustable).truthy();
   Value contents = kw.get(Kw::InitialContents);
   if (kw.has(Kw::InitialContents) && seq_length(cx, contents) != dim) {
     signal_error(cx, cx.rt.sym.type_error,
@@ -84,16 +79,15 @@ Value make_array_(Ctx& cx, const Value* a, int n) {
       for (size_t i = 0; i < dim; ++i) d[i] = string_byte(cx, array_elt(contents, i));
     }
     d.resize(fill);
-    if (explicit_dimension) s.as_object()->flags |= kExplicitDimension;
     return s;
   }
+  cx.rt.reserve(cx, dim * sizeof(Value));
   Value v = cx.rt.make_vector(dim, kw.get(Kw::InitialElement));
   auto& items = v.as<Vector>()->items;
   if (kw.has(Kw::InitialContents)) {
     for (size_t i = 0; i < dim; ++i) items[i] = array_elt(contents, i);
   }
   items.resize(fill);  // keeps the capacity: the dimension
-  if (explicit_dimension) v.as_object()->flags |= kExplicitDimension;
   return v;
 }
 
@@ -203,23 +197,19 @@ Value set_fill_pointer_(Ctx& cx, const Value* a, int) {
   return a[1];
 }
 
-size_t dimension_of(Value v) {
-  if (!(v.as_object()->flags & kExplicitDimension)) return array_length(v);
-  return v.is(Type::Vector) ? v.as<Vector>()->items.capacity() : v.as<String>()->data.capacity();
-}
 
 Value array_dimension_(Ctx& cx, const Value* a, int) {
   check_array(cx, a[0]);
   if (as_fixnum(cx, a[1]) != 0) type_error(cx, a[1], "axis 0 of a one-dimensional array");
-  return count_value(dimension_of(a[0]));
+  return count_value(array_length(a[0]));
 }
 Value array_dimensions_(Ctx& cx, const Value* a, int) {
   check_array(cx, a[0]);
-  return cx.rt.cons(count_value(dimension_of(a[0])), Value::nil());
+  return cx.rt.cons(count_value(array_length(a[0])), Value::nil());
 }
 Value array_total_size_(Ctx& cx, const Value* a, int) {
   check_array(cx, a[0]);
-  return count_value(dimension_of(a[0]));
+  return count_value(array_length(a[0]));
 }
 Value array_rank_(Ctx& cx, const Value* a, int) {
   check_array(cx, a[0]);
@@ -246,7 +236,6 @@ Value adjust_array_(Ctx& cx, const Value* a, int n) {
     d.reserve(dim);
     d.resize(fill, c);
   }
-  v.as_object()->flags |= kExplicitDimension;
   return v;
 }
 
@@ -280,7 +269,7 @@ void register_vectors(Runtime& rt) {
   rt.define_native("%set-fill-pointer", set_fill_pointer_, 2,
                    "(setf fill-pointer): (%set-fill-pointer VECTOR N) returns N.");
   rt.define_native("array-dimension", array_dimension_, 2,
-                   "(array-dimension ARRAY 0): the array's size, beyond its fill pointer.");
+                   "(array-dimension ARRAY 0): the array's length.");
   rt.define_native("array-dimensions", array_dimensions_, 1, "The list of the array's sizes.");
   rt.define_native("array-total-size", array_total_size_, 1, "The array's size.");
   rt.define_native("array-rank", array_rank_, 1, "The number of dimensions: always 1.");
