@@ -197,7 +197,6 @@ Value set_fill_pointer_(Ctx& cx, const Value* a, int) {
   return a[1];
 }
 
-
 Value array_dimension_(Ctx& cx, const Value* a, int) {
   check_array(cx, a[0]);
   if (as_fixnum(cx, a[1]) != 0) type_error(cx, a[1], "axis 0 of a one-dimensional array");
