@@ -102,6 +102,21 @@ Node* Analyzer::analyze_body(Value forms) {
 }
 
 Node* Analyzer::analyze_compound(Value form) {
+  if (!form.is_cons()) syntax_error("malformed form", form);
+  {
+    // Every form handed on from here is a proper, finite list.
+    Value fast = form, slow = form;
+    for (;;) {
+      if (fast.is_nil()) break;
+      if (!fast.is_cons()) syntax_error("a form must be a proper list", form);
+      fast = cdr(fast);
+      if (fast.is_nil()) break;
+      if (!fast.is_cons()) syntax_error("a form must be a proper list", form);
+      fast = cdr(fast);
+      slow = cdr(slow);
+      if (fast == slow) syntax_error("a form must not be circular", Value::nil());
+    }
+  }
   Value op = car(form);
   if (op.is(Type::Symbol)) {
     auto* s = op.as<Symbol>();
@@ -120,7 +135,6 @@ Node* Analyzer::analyze_compound(Value form) {
 Node* Analyzer::analyze_call(Value form) {
   Value op = car(form);
   Value args = cdr(form);
-  list_length(cx_, form);
   if (op.is(Type::Symbol)) {
     VarAccess access;
     if (!lookup(op, &access)) {

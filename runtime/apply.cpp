@@ -64,6 +64,12 @@ Value call_native(Ctx& cx, Value f, Value* base, int nargs, const SourcePos* sit
 
 void safe_point_slow(Ctx& cx) {
   Runtime& rt = cx.rt;
+  if (rt.steps_taken >= rt.next_poll) charge_step_slow(cx);
+  if (rt.heap().wants_collection()) rt.collect(cx);
+}
+
+void charge_step_slow(Ctx& cx) {
+  Runtime& rt = cx.rt;
   rt.next_poll = rt.steps_taken + 1024;
   if (rt.interrupt_requested.exchange(false, std::memory_order_relaxed))
     signal_error(cx, rt.sym.interrupted, "interrupted");
@@ -73,7 +79,6 @@ void safe_point_slow(Ctx& cx) {
                      " steps");
   if (rt.limits.step_budget && rt.next_poll > rt.limits.step_budget + 1)
     rt.next_poll = rt.limits.step_budget + 1;
-  if (rt.heap().wants_collection()) rt.collect(cx);
 }
 
 Value apply_function(Ctx& cx, Value* base, int nargs, const SourcePos* site) {

@@ -35,12 +35,14 @@ constexpr size_t kStackMargin = size_t{512} << 10;
 // A Boost.Context stack allocator: reserve, guard, commit on touch.
 struct ReservedStack {
   size_t bytes;
+  mutable char* usable = nullptr;  // lowest usable address, above the guard page
   ctx::stack_context allocate() const {
     size_t guard = page_size();
     void* base = mmap(nullptr, bytes + guard, PROT_READ | PROT_WRITE,
                       MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
     if (base == MAP_FAILED) throw std::bad_alloc();
     mprotect(base, guard, PROT_NONE);
+    usable = static_cast<char*>(base) + guard;
     ctx::stack_context sc;
     sc.size = bytes + guard;
     sc.sp = static_cast<char*>(base) + bytes + guard;
@@ -117,7 +119,7 @@ bool Fiber::resume() {
   State* st = state_.get();
   if (st->done) return false;
   st->started = true;
-  st->sanitizer.start(nullptr, 0);
+  st->sanitizer.start(st->stack.usable, st->stack.bytes);
   st->self = std::move(st->self).resume();
   st->sanitizer.finish(nullptr, nullptr);
   if (st->error) {
@@ -168,7 +170,7 @@ void run_on_main_stack(Runtime& rt, const std::function<void()>& fn) {
   }
   ms.job = &fn;
   ms.running = true;
-  ms.sanitizer.start(nullptr, 0);
+  ms.sanitizer.start(ms.stack.usable, ms.stack.bytes);
   ms.self = std::move(ms.self).resume();
   ms.sanitizer.finish(nullptr, nullptr);
   ms.running = false;

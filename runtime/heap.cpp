@@ -47,6 +47,7 @@ void* Heap::allocate(size_t bytes) {
 }
 
 void* Heap::allocate_large(size_t bytes) {
+  if (over_cap(bytes)) throw std::bad_alloc();
   void* p = std::malloc(bytes);
   if (!p) throw std::bad_alloc();
   large_.push_back({static_cast<Object*>(p), bytes});
@@ -56,6 +57,7 @@ void* Heap::allocate_large(size_t bytes) {
 }
 
 void* Heap::allocate_from_new_block(int cls) {
+  if (over_cap(kBlockBytes)) throw std::bad_alloc();
   sync_bump_limits();
   char* mem = static_cast<char*>(std::malloc(kBlockBytes));
   if (!mem) throw std::bad_alloc();

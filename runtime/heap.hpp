@@ -58,6 +58,11 @@ class Heap {
   void note_external(size_t bytes) { since_gc_ += bytes; }
 
   bool wants_collection() const { return since_gc_ >= threshold_; }
+  // With a cap, allocation between safe points that would take the heap past twice the cap
+  // throws std::bad_alloc (natives turn it into a heap-exhausted error): a native building a
+  // huge structure cannot wait for the next collection to be stopped.
+  void set_cap(size_t bytes) { cap_ = bytes; }
+  bool over_cap(size_t extra) const { return cap_ && live_ + since_gc_ + extra > 2 * cap_; }
   size_t live_bytes() const { return live_; }
   size_t allocated_bytes() const { return live_ + since_gc_; }
   size_t collections() const { return collections_; }
@@ -110,6 +115,7 @@ class Heap {
   size_t live_ = 0;
   size_t threshold_ = 8u << 20;
   size_t collections_ = 0;
+  size_t cap_ = 0;
 };
 
 }  // namespace arplan

@@ -55,6 +55,10 @@ Value guarded(Runtime& rt, Body&& body) {
         failure = std::make_exception_ptr(Error("error: (while reporting an error)", "error",
                                                 "error while reporting an error", {}));
       }
+    } catch (const std::bad_alloc&) {
+      state.restore(cx);
+      failure = std::make_exception_ptr(
+          Error("error: heap exhausted (out of memory)", "heap-exhausted", "heap exhausted", {}));
     } catch (...) {
       state.restore(cx);
       failure = std::current_exception();

@@ -64,7 +64,19 @@ class Printer {
  public:
   Printer(Ctx& cx, std::string& out, bool escape) : cx_(cx), out_(out), escape_(escape) {}
 
+  // Car-direction nesting is bounded, so a structure circular through its cars (or absurdly
+  // deep) is an error rather than an ever-growing string.
   void print(Value v) {
+    constexpr size_t kMaxDepth = 200000;
+    if (depth_ >= kMaxDepth)
+      signal_error(cx_, cx_.rt.sym.error,
+                   "print: structure nested deeper than 200000 levels (is it circular?)");
+    ++depth_;
+    print_one(v);
+    --depth_;
+  }
+
+  void print_one(Value v) {
     cx_.check_c_stack();
     if (v.is_cons()) {
       print_list(v);
@@ -165,6 +177,27 @@ class Printer {
     out_ += '"';
   }
 
+  // #S(point :x 1 :y 2), slot names from the type's %struct-slots property (set by defstruct).
+  void print_structure(const Vector* s) {
+    out_ += "#S(";
+    print(s->items[0]);
+    Value names;
+    if (s->items[0].is(Type::Symbol))
+      for (Value p = s->items[0].as<Symbol>()->plist; p.is_cons() && cdr(p).is_cons(); p = cdr(cdr(p)))
+        if (symbol_name(car(p)) == "%struct-slots") names = car(cdr(p));
+    for (size_t i = 1; i < s->items.size(); ++i) {
+      out_ += ' ';
+      if (names.is_cons()) {
+        out_ += ':';
+        put_symbol_name(out_, symbol_name(car(names)), escape_);
+        names = cdr(names);
+        out_ += ' ';
+      }
+      print(s->items[i]);
+    }
+    out_ += ')';
+  }
+
   void print_symbol(const Symbol* s) {
     if (s->is_keyword()) {
       out_ += ':';
@@ -194,6 +227,10 @@ class Printer {
         print_float(out_, v.as<Float>()->value);
         break;
       case Type::Vector: {
+        if (v.as<Vector>()->is_structure()) {
+          print_structure(v.as<Vector>());
+          break;
+        }
         out_ += "#(";
         const std::vector<Value>& items = v.as<Vector>()->items;
         for (size_t i = 0; i < items.size(); i++) {
@@ -268,6 +305,7 @@ class Printer {
 
   Ctx& cx_;
   std::string& out_;
+  size_t depth_ = 0;
   bool escape_;
 };
 

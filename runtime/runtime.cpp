@@ -296,6 +296,15 @@ Value Runtime::make_integer(Ctx& cx, int64_t n) {
   return Value::fixnum(n);
 }
 
+void Runtime::reserve(Ctx& cx, size_t bytes) {
+  heap_.set_cap(limits.heap_cap);
+  if (heap_.over_cap(bytes) || (limits.heap_cap && bytes > limits.heap_cap))
+    signal_error(cx, sym.heap_exhausted,
+                 "heap exhausted: allocating " + std::to_string(bytes >> 20) +
+                     " MiB would pass the heap cap of " + std::to_string(limits.heap_cap >> 20) +
+                     " MiB");
+}
+
 Value Runtime::list(std::initializer_list<Value> items) {
   Value result;
   for (auto it = items.end(); it != items.begin();) result = cons(*--it, result);
@@ -341,7 +350,7 @@ void Runtime::mark_roots(Marker& m) {
 }
 
 void Runtime::collect(Ctx& cx) {
-  (void)cx;
+  heap_.set_cap(limits.heap_cap);
   heap_.collect([this](Marker& m) { mark_roots(m); },
                 [this] {
                   for (auto it = positions_.begin(); it != positions_.end();) {

@@ -182,6 +182,9 @@ class Runtime {
   Value make_foreign(const ForeignClass* cls, void* data);
   Value make_integer(Ctx& cx, int64_t n);  // errors when n does not fit a fixnum
   Value list(std::initializer_list<Value> items);
+  // Natives that are about to allocate `bytes` at once (make-array, make-string, make-list)
+  // call this first: with a heap cap it signals heap-exhausted rather than trying.
+  void reserve(Ctx& cx, size_t bytes);
 
   // --- garbage collection
   Heap& heap() { return heap_; }
@@ -246,6 +249,7 @@ class Runtime {
 
 // --- typed access for natives; each throws a Lisp type-error naming what was expected.
 [[noreturn]] void type_error(Ctx& cx, Value datum, std::string_view expected);
+void charge_step_slow(Ctx& cx);
 [[noreturn]] void signal_error(Ctx& cx, Symbol* condition_type, std::string message);
 [[noreturn]] void signal_error_at(Ctx& cx, const SourcePos& pos, Symbol* condition_type,
                                   std::string message);
@@ -273,6 +277,13 @@ inline Symbol* as_symbol(Ctx& cx, Value v) {
   return v.as<Symbol>();
 }
 inline bool is_function(Value v) { return v.is(Type::Closure) || v.is(Type::Native); }
+
+// Counts one step of native work (per element of a long list walk) against the step budget,
+// and notices Ctrl-C; unlike a safe point it never collects garbage.
+inline void charge_step(Ctx& cx) {
+  Runtime& rt = cx.rt;
+  if (++rt.steps_taken >= rt.next_poll) charge_step_slow(cx);
+}
 
 // Cheap structural helpers used all over the natives.
 size_t list_length(Ctx& cx, Value list);  // errors on a dotted or circular list

@@ -124,7 +124,9 @@ struct Float : Object {
 };
 
 struct Vector : Object {
+  static constexpr uint8_t kStructure = 0x80;  // a defstruct instance: items[0] names its type
   std::vector<Value> items;  // size() is the fill pointer
+  bool is_structure() const { return flags & kStructure; }
 };
 
 enum class HashTest : uint8_t { Eq, Eql, Equal, Equalp };

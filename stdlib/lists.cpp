@@ -103,6 +103,7 @@ Value append_(Ctx& cx, const Value* a, int n) {
   StackMark mark(cx);
   ListBuilder out(cx);
   for (int i = 0; i + 1 < n; ++i) {
+    list_length(cx, a[i]);  // rejects circular lists before copying without end
     Value p = a[i];
     for (; p.is_cons(); p = p.as<Cons>()->cdr) out.add(p.as<Cons>()->car);
     check_proper_end(cx, p);
@@ -163,6 +164,7 @@ Value make_list_(Ctx& cx, const Value* a, int n) {
   size_t len = index_arg(cx, a[0]);
   Keywords kw(cx, a, n, 1, {Kw::InitialElement});
   Value fill = kw.get(Kw::InitialElement);
+  cx.rt.reserve(cx, len * sizeof(Cons));
   Value r;
   for (size_t i = 0; i < len; ++i) r = cx.rt.cons(fill, r);
   return r;
@@ -255,6 +257,7 @@ Value map_lists(Ctx& cx, const Value* a, int n) {
       pos[i] = pos[i].as<Cons>()->cdr;
     }
     {
+      charge_step(cx);  // a circular list here is legal, so only the budget or Ctrl-C ends it
       Value r = cx.call(fn_slot, argv, nlists);
       if constexpr (collect) out.add(r);
       if constexpr (concat) {

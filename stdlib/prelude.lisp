@@ -309,7 +309,7 @@
              (function (functionp x))
              (otherwise
               (cond ((conditionp x) (%condition-typep x type))
-                    ((and (vectorp x) (> (length x) 1) (eq (aref x 0) '%struct)) (eq (aref x 1) type))
+                    ((%struct-typep x type) t)
                     (t nil)))))))
 
 ;;; Multiple values.
@@ -334,8 +334,7 @@
   `(let ((,(car spec) (make-string-input-stream ,(cadr spec)))) ,@body))
 
 ;;; Structures: (defstruct name slot (slot default) ...) gives make-NAME with keyword
-;;; arguments, NAME-p, copy-NAME and a setf-able NAME-SLOT accessor per slot. Instances are
-;;; vectors tagged with the structure name.
+;;; arguments, NAME-p, copy-NAME and a setf-able NAME-SLOT accessor per slot.
 (defmacro defstruct (name-and-options &rest slots)
   (let* ((name (if (consp name-and-options) (car name-and-options) name-and-options))
          (sname (symbol-name name))
@@ -343,19 +342,20 @@
          (specs (mapcar (lambda (s) (if (consp s) s (list s nil))) slots))
          (index 0))
     `(progn
+       (%put ',name '%struct-slots ',(mapcar #'car specs))
        (defun ,(intern (concatenate 'string "make-" sname))
            (&key ,@(mapcar (lambda (s) (list (car s) (cadr s))) specs))
-         (vector '%struct ',name ,@(mapcar #'car specs)))
-       (defun ,(intern (concatenate 'string sname "-p")) (x)
-         (and (vectorp x) (> (length x) 1) (eq (aref x 0) '%struct) (eq (aref x 1) ',name)))
-       (defun ,(intern (concatenate 'string "copy-" sname)) (x) (copy-seq x))
+         (%make-struct ',name ,@(mapcar #'car specs)))
+       (defun ,(intern (concatenate 'string sname "-p")) (x) (%struct-typep x ',name))
+       (defun ,(intern (concatenate 'string "copy-" sname)) (x) (%copy-struct x ',name))
        ,@(apply #'append
                 (mapcar (lambda (s)
                           (let ((accessor (intern (concatenate 'string sname "-" (symbol-name (car s)))))
-                                (i (+ 2 index)))
+                                (i (+ 1 index)))
                             (setq index (1+ index))
-                            (list `(defun ,accessor (x) (aref x ,i))
-                                  `(define-setf-expander* ,accessor (x) v `(%aset ,x ,,i ,v)))))
+                            (list `(defun ,accessor (x) (%struct-ref x ',name ,i))
+                                  `(define-setf-expander* ,accessor (x) v
+                                     (list '%struct-set x '',name ,i v)))))
                         specs))
        ',name)))
 

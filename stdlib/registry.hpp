@@ -15,6 +15,7 @@ void register_strings(Runtime& rt);
 void register_hash_tables(Runtime& rt);
 void register_vectors(Runtime& rt);
 void register_symbols(Runtime& rt);
+void register_structures(Runtime& rt);
 
 namespace natives {
 Value eq(Ctx& cx, const Value* args, int nargs);

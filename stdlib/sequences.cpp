@@ -161,6 +161,7 @@ Value reverse_(Ctx& cx, const Value* a, int) {
   Value s = a[0];
   switch (seq_kind(cx, s)) {
     case SeqKind::List: {
+      list_length(cx, s);  // rejects circular lists before consing without end
       Value r, p = s;
       for (; p.is_cons(); p = p.as<Cons>()->cdr) r = cx.rt.cons(p.as<Cons>()->car, r);
       if (!p.is_nil()) type_error(cx, s, "a proper list");

@@ -15,6 +15,7 @@ void install_stdlib(Runtime& rt) {
   register_hash_tables(rt);
   register_vectors(rt);
   register_symbols(rt);
+  register_structures(rt);
   register_text_io(rt);
 }
 

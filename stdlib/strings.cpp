@@ -65,6 +65,7 @@ Value make_string_(Ctx& cx, const Value* a, int n) {
   size_t len = index_arg(cx, a[0]);
   Keywords kw(cx, a, n, 1, {Kw::InitialElement, Kw::ElementType});
   char fill = kw.has(Kw::InitialElement) ? string_byte(cx, kw.get(Kw::InitialElement)) : ' ';
+  cx.rt.reserve(cx, len);
   return cx.rt.make_string(std::string(len, fill));
 }
 

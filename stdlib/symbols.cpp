@@ -209,18 +209,18 @@ bool is_integer(Value v) { return v.is_fixnum(); }
 bool is_float(Value v) { return v.is(Type::Float); }
 bool is_string(Value v) { return v.is(Type::String); }
 bool is_character(Value v) { return v.is_char(); }
-bool is_vector(Value v) { return v.is(Type::Vector) || v.is(Type::String); }
-bool is_simple_vector(Value v) { return v.is(Type::Vector); }
+bool is_vector(Value v) {
+  return (v.is(Type::Vector) && !v.as<Vector>()->is_structure()) || v.is(Type::String);
+}
+bool is_simple_vector(Value v) { return v.is(Type::Vector) && !v.as<Vector>()->is_structure(); }
 bool is_fn(Value v) { return is_function(v); }
 
 bool typep(Ctx& cx, Value x, Value type);
 
-// defstruct (prelude.lisp) makes vectors tagged #(%struct NAME slot...).
+// defstruct instances (stdlib/structures.cpp) are flagged vectors whose first item names the type.
 Value struct_name(Value x) {
-  if (!x.is(Type::Vector)) return Value::unbound();
-  const auto& items = x.as<Vector>()->items;
-  if (items.size() < 2 || symbol_name(items[0]) != "%struct") return Value::unbound();
-  return items[1];
+  if (!x.is(Type::Vector) || !x.as<Vector>()->is_structure()) return Value::unbound();
+  return x.as<Vector>()->items[0];
 }
 
 bool compound_typep(Ctx& cx, Value x, Value type) {

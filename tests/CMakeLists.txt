@@ -1,5 +1,9 @@
 # Tests mirror the layers. Each subfolder registers its own executables with ctest.
-foreach(dir runtime stdlib reader prolog sim conformance)
+set(test_dirs runtime stdlib reader prolog conformance)
+if(ARPLAN_BUILD_SIM)
+  list(APPEND test_dirs sim)
+endif()
+foreach(dir ${test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
