@@ -4,6 +4,7 @@ add_library(arplan_runtime STATIC
   analyzer_forms.cpp
   apply.cpp
   builtins_core.cpp
+  equality.cpp
   errors.cpp
   eval.cpp
   fiber.cpp

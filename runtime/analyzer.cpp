@@ -9,6 +9,7 @@
 namespace arplan {
 
 void destroy_code_body(CodeBody* body) { delete body; }
+NativeFn funcall_native();  // builtins_core.cpp
 
 Analyzer::Analyzer(Ctx& cx) : cx_(cx), rt_(cx.rt) { rt_.add_root_set(&roots_); }
 Analyzer::~Analyzer() { rt_.remove_root_set(&roots_); }
@@ -138,6 +139,15 @@ Node* Analyzer::analyze_call(Value form) {
   if (op.is(Type::Symbol)) {
     VarAccess access;
     if (!lookup(op, &access)) {
+      // (funcall f args...) with the builtin funcall calls f directly, without the native hop.
+      Symbol* s = op.as<Symbol>();
+      if (s->name == "funcall" && args.is_cons() && s->value.is(Type::Native) &&
+          s->value.as<Native>()->fn == funcall_native()) {
+        auto* n = make<CallNode>();
+        n->function = analyze(car(args));
+        for (Value p = cdr(args); p.is_cons(); p = cdr(p)) n->args.push_back(analyze(car(p)));
+        return n;
+      }
       if (Node* prim = maybe_primitive(op.as<Symbol>(), args)) return prim;
       auto* n = make<GlobalCallNode>();
       n->symbol = op.as<Symbol>();

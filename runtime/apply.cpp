@@ -85,6 +85,12 @@ Value apply_function(Ctx& cx, Value* base, int nargs, const SourcePos* site) {
   Value f = base[0];
   if (!f.is(Type::Closure)) {
     if (f.is(Type::Native)) return call_native(cx, f, base, nargs, site);
+    if (f.is(Type::Symbol)) {  // a function designator, as (funcall 'car x) passes
+      Symbol* s = f.as<Symbol>();
+      base[0] = cx.symbol_value(s);
+      if (!is_function(base[0])) undefined_function(cx, s, site ? *site : SourcePos{});
+      return apply_function(cx, base, nargs, site);
+    }
     signal_error_at(cx, site ? *site : SourcePos{}, cx.rt.sym.type_error,
                     "not a function: " + print_to_string(cx, f, true));
   }
@@ -96,22 +102,25 @@ Value apply_function(Ctx& cx, Value* base, int nargs, const SourcePos* site) {
   safe_point(cx);
   Value* top = base + 1 + b->nslots;
   if (top + nargs + kFrameSlack >= cx.stack_limit) cx.stack_overflow();
-  size_t dynamic_depth = cx.dynamic.size();
   if (b->simple) {
     if (static_cast<uint32_t>(nargs) != b->nrequired)
       arity_error(cx, f, nargs, std::to_string(b->nrequired), site);
     for (Value* p = base + 1 + nargs; p < top; ++p) *p = Value::nil();
     cx.sp = top;
     for (uint32_t slot : b->boxed_required) base[slot] = cx.rt.make_box(base[slot]);
-  } else {
-    // Move the arguments above the frame so parameters can be laid out in place.
-    Value* args = top;
-    for (int i = nargs; i-- > 0;) args[i] = base[1 + i];
-    for (Value* p = base + 1; p < top; ++p) *p = Value::nil();
-    cx.sp = args + nargs;
-    bind_lambda_list(cx, base, b->params, args, nargs, Value::nil(), b->pos);
-    cx.sp = top;
+    Value r = b->body->eval(cx, base);
+    cx.frames.pop_back();
+    return r;
   }
+  // Move the arguments above the frame so parameters can be laid out in place; special
+  // parameters are bound dynamically and unbound on return.
+  size_t dynamic_depth = cx.dynamic.size();
+  Value* args = top;
+  for (int i = nargs; i-- > 0;) args[i] = base[1 + i];
+  for (Value* p = base + 1; p < top; ++p) *p = Value::nil();
+  cx.sp = args + nargs;
+  bind_lambda_list(cx, base, b->params, args, nargs, Value::nil(), b->pos);
+  cx.sp = top;
   Value r = b->body->eval(cx, base);
   if (cx.dynamic.size() != dynamic_depth) cx.dynamic.resize(dynamic_depth);
   cx.frames.pop_back();

@@ -320,6 +320,8 @@ constexpr SpecialEntry kSpecialForms[] = {
 
 }  // namespace
 
+NativeFn funcall_native() { return native_funcall; }
+
 void install_evaluator(Runtime& rt) {
   for (const SpecialEntry& e : kSpecialForms) rt.intern(e.name)->special_form = e.form;
   rt.define_native("funcall", native_funcall, Arity::at_least(1),
