@@ -34,14 +34,14 @@ struct RobotSpec {
   double finger_length = 0.07, finger_width = 0.012, finger_height = 0.03;
   // The true cup centre must lie this close to the grasp point along the approach when the
   // jaws close; sideways the jaw gap decides.
-  double capture_depth = 0.03;
+  double capture_depth = 0.04;
   double pregrasp_distance = 0.08;  // back along the approach from the grasp point
   double lift_height = 0.08;
   double execution_sigma = 0.003;  // m, where the gripper really ends up around the plan
-  // The shoulder cannot yaw outwards past straight ahead: the mount's housing is in the way.
-  // That is why one base position can serve two cups only when they are close together.
+  // The shoulder yaws only a little outwards (the mount's housing is in the way), so one base
+  // position can serve a cup in each hand only when the cups are close together.
   std::array<JointRange, kArmJoints> left_limits{
-      {{-0.50, 0.0}, {-1.60, 1.60}, {-2.80, 2.80}, {-2.90, 2.90}, {-2.00, 2.00}, {-2.90, 2.90}}};
+      {{-0.50, 0.10}, {-1.60, 1.60}, {-2.80, 2.80}, {-2.90, 2.90}, {-2.00, 2.00}, {-2.90, 2.90}}};
   // Folded up with the hand tilted upwards, clear of a table and the cups on it in front.
   JointVector home{0.0, -1.3, 2.7, 0.0, -1.9, 0.0};
 };

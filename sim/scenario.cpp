@@ -9,13 +9,22 @@
 
 namespace arplan::sim {
 
-ScenarioRunner::ScenarioRunner(const WorldSpec& world, const std::string& cup)
-    : world_(std::make_unique<SimWorld>(world, 0)), cup_(cup) {
-  if (cup_.empty()) {
-    if (world.cups.empty()) throw std::invalid_argument("the world has no cup to grasp");
-    cup_ = world.cups.front().name;
+namespace {
+
+WorldSpec with_one_cup(WorldSpec w, std::string& cup) {
+  if (cup.empty()) {
+    if (w.cups.empty()) throw std::invalid_argument("the world has no cup to grasp");
+    cup = w.cups.front().name;
   }
-  if (!world_->cup(cup_)) throw std::invalid_argument("the world has no cup named '" + cup_ + "'");
+  std::erase_if(w.cups, [&](const Cup& c) { return c.name != cup; });
+  if (w.cups.empty()) throw std::invalid_argument("the world has no cup named '" + cup + "'");
+  return w;
+}
+
+}  // namespace
+
+ScenarioRunner::ScenarioRunner(const WorldSpec& world, const std::string& cup) : cup_(cup) {
+  world_ = std::make_unique<SimWorld>(with_one_cup(world, cup_), 0);
 }
 
 ScenarioRunner::~ScenarioRunner() = default;

@@ -38,7 +38,8 @@ struct ScenarioOutcome {
 // threads; make one per thread.
 class ScenarioRunner {
  public:
-  // `cup` names the cup the scenario moves and grasps; the world's first cup when empty.
+  // `cup` names the cup the scenario moves and grasps; the world's first cup when empty. As in
+  // the paper's data collection it is the only cup on the table: the others are taken away.
   // Throws std::invalid_argument when the world has no such cup or does not validate.
   explicit ScenarioRunner(const WorldSpec& world, const std::string& cup = "");
   ~ScenarioRunner();

@@ -1,6 +1,11 @@
 # gtest suite of the simulator layer; every test is deterministic and the suite runs in seconds.
 add_executable(sim_tests
   kinematics_test.cpp
+  time_model_test.cpp
+  world_file_test.cpp
+  collision_test.cpp
+  navigation_test.cpp
+  perception_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE arplan_sim GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
