@@ -1,4 +1,5 @@
 # gtest suite of the simulator layer; every test is deterministic and the suite runs in seconds.
+find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(sim_tests
   kinematics_test.cpp
   time_model_test.cpp
@@ -6,7 +7,10 @@ add_executable(sim_tests
   collision_test.cpp
   navigation_test.cpp
   perception_test.cpp
+  scenario_test.cpp
+  sweep_test.cpp
+  sim_command_test.cpp
 )
-target_link_libraries(sim_tests PRIVATE arplan_sim GTest::gtest_main)
+target_link_libraries(sim_tests PRIVATE arplan_sim GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,132 @@
+// The sweep: parallel runs give the same map as a sequential one, and its CSV and PNG outputs
+// are complete files or none.
+#include "sim/sweep.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "sim/map_render.hpp"
+#include "sim_test_worlds.hpp"
+
+namespace arplan::sim {
+namespace {
+
+SweepRequest noisy_request(int threads) {
+  SweepRequest rq;
+  rq.cup = {0, 0.1};
+  rq.arm = Arm::Left;
+  rq.half_extent = 0.5;
+  // Belief a little off the truth, so execution noise (and thus each cell's seed) matters.
+  rq.estimate_offset = {0.024, 0.0};
+  rq.seed = 77;
+  rq.threads = threads;
+  return rq;
+}
+
+TEST(Sweep, ParallelEpisodesGiveTheSequentialMap) {
+  const WorldSpec w = testing::one_table_room();
+  const SuccessMap one = sweep_success_map(w, noisy_request(1));
+  const SuccessMap two = sweep_success_map(w, noisy_request(2));
+  const SuccessMap five = sweep_success_map(w, noisy_request(5));
+  ASSERT_EQ(one.outcome.size(), 40u * 40u);
+  EXPECT_EQ(one.outcome, two.outcome);
+  EXPECT_EQ(one.outcome, five.outcome);
+  EXPECT_EQ(five.threads, 5);
+  // The offset estimate makes some cells miss, so the seeds were exercised.
+  EXPECT_GT(std::count(one.outcome.begin(), one.outcome.end(), Reason::MissedObject), 0);
+  EXPECT_GT(one.successes(), 0);
+}
+
+TEST(Sweep, ADifferentSeedChangesOnlyTheNoisyCells) {
+  const WorldSpec w = testing::one_table_room();
+  SweepRequest a = noisy_request(2), b = noisy_request(2);
+  b.seed = 78;
+  const SuccessMap ma = sweep_success_map(w, a), mb = sweep_success_map(w, b);
+  EXPECT_NE(ma.outcome, mb.outcome);
+  for (size_t i = 0; i < ma.outcome.size(); ++i) {
+    if (ma.outcome[i] != mb.outcome[i]) {
+      EXPECT_TRUE(ma.outcome[i] == Reason::MissedObject || mb.outcome[i] == Reason::MissedObject);
+    }
+  }
+}
+
+TEST(Sweep, ReportsProgressUpToTheTotal) {
+  int last = -1, total = 0;
+  sweep_success_map(testing::one_table_room(), noisy_request(2), [&](int done, int of) {
+    EXPECT_GE(done, last);
+    last = done;
+    total = of;
+  });
+  EXPECT_EQ(last, total);
+  EXPECT_EQ(total, 1600);
+}
+
+TEST(Sweep, CsvHasOneLinePerCell) {
+  const SuccessMap m = sweep_success_map(testing::one_table_room(), noisy_request(2));
+  const std::string csv = success_map_csv(m);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1600);
+  EXPECT_EQ(csv.rfind("x,y,success,reason\n", 0), 0u);
+  EXPECT_NE(csv.find(",1,\n"), std::string::npos);
+  EXPECT_NE(csv.find(",0,blocked\n"), std::string::npos);
+}
+
+TEST(Sweep, BadRequestsAreRefused) {
+  const WorldSpec w = testing::one_table_room();
+  SweepRequest rq = noisy_request(1);
+  rq.cell = 0;
+  EXPECT_THROW(sweep_success_map(w, rq), std::invalid_argument);
+  rq = noisy_request(1);
+  rq.cup.x = NAN;
+  EXPECT_THROW(sweep_success_map(w, rq), std::invalid_argument);
+  rq = noisy_request(1);
+  rq.cup_name = "teapot";
+  EXPECT_THROW(sweep_success_map(w, rq), std::invalid_argument);
+}
+
+TEST(Pictures, PngFilesAreWrittenWholeOrNotAtAll) {
+  const auto dir = std::filesystem::temp_directory_path() / "arplan-sim-test";
+  std::filesystem::create_directories(dir);
+  const WorldSpec w = testing::one_table_room();
+  const SuccessMap m = sweep_success_map(w, noisy_request(2));
+  const RasterImage img = render_success_map(w, m);
+  // The table is drawn to scale: its front edge runs through the map at y = 0.
+  EXPECT_GT(img.width(), 40 * 8);
+  std::string error;
+  const std::string png = (dir / "map.png").string();
+  ASSERT_TRUE(img.write_png(png, error)) << error;
+  std::ifstream in(png, std::ios::binary);
+  char sig[8];
+  in.read(sig, 8);
+  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+  EXPECT_FALSE(img.write_png("/nonexistent-dir/map.png", error));
+  EXPECT_NE(error.find("cannot write"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists("/nonexistent-dir/map.png"));
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Pictures, TheSuccessColourShowsWhereTheRobotCanGrasp) {
+  const WorldSpec w = testing::one_table_room();
+  const SuccessMap m = sweep_success_map(w, noisy_request(2));
+  const RasterImage img = render_world(w, w.robot_start, {{0, -1.2}, {0.5, -0.5}});
+  EXPECT_GT(img.width(), 100);
+  // A rendered success cell carries the success colour.
+  const RasterImage map = render_success_map(w, m);
+  const Rgb ok = outcome_colour(Reason::None);
+  int green = 0;
+  for (int y = 0; y < map.height(); ++y) {
+    for (int x = 0; x < map.width(); ++x) {
+      const Rgb p = map.at(x, y);
+      green += p.r == ok.r && p.g == ok.g && p.b == ok.b;
+    }
+  }
+  EXPECT_GT(green, m.successes() * 8 * 8 / 2);
+}
+
+}  // namespace
+}  // namespace arplan::sim
