@@ -11,7 +11,29 @@ namespace arplan {
 void destroy_code_body(CodeBody* body) { delete body; }
 NativeFn funcall_native();  // builtins_core.cpp
 
-Analyzer::Analyzer(Ctx& cx) : cx_(cx), rt_(cx.rt) { rt_.add_root_set(&roots_); }
+Analyzer::Analyzer(Ctx& cx, bool defer_bodies) : cx_(cx), rt_(cx.rt), defer_bodies_(defer_bodies) {
+  rt_.add_root_set(&roots_);
+}
+
+bool Analyzer::at_top_level() const {
+  if (!current_ || current_->parent) return false;
+  for (Scope* s = scope_; s; s = s->parent)
+    if (!s->vars.empty() || !s->blocks.empty()) return false;
+  return true;
+}
+
+CodeBody* materialize(Ctx& cx, Code* code) {
+  StackMark mark(cx);
+  cx.push(Value::object(code));
+  Value form = code->constants[0];
+  SourcePos pos = code->body->pos;
+  Analyzer analyzer(cx, false);
+  Code* outer = analyzer.analyze_toplevel(form, &pos);
+  Code* inner = static_cast<LambdaNode*>(outer->body->body)->code;
+  std::swap(code->body, inner->body);
+  std::swap(code->constants, inner->constants);
+  return code->body;
+}
 Analyzer::~Analyzer() { rt_.remove_root_set(&roots_); }
 
 void Analyzer::keep(Value v) {
@@ -34,7 +56,7 @@ void Analyzer::syntax_error(const std::string& message, Value form) {
   signal_error_at(cx_, pos_, rt_.sym.program_error, message + ": " + shown);
 }
 
-Code* Analyzer::analyze_toplevel(Value form) {
+Code* Analyzer::analyze_toplevel(Value form, const SourcePos* pos) {
   keep(form);
   auto* code = rt_.heap().make<Code>(Type::Code);
   code->body = new CodeBody();
@@ -44,6 +66,7 @@ Code* Analyzer::analyze_toplevel(Value form) {
   current_code_ = code;
   scopes_.push_back(std::make_unique<Scope>(Scope{nullptr, current_, {}, {}}));
   scope_ = scopes_.back().get();
+  if (pos) pos_ = *pos;
   if (const SourcePos* p = rt_.position_of(form)) pos_ = *p;
   code->body->pos = pos_;
   code->body->body = analyze(form);

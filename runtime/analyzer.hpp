@@ -56,12 +56,14 @@ struct LambdaInfo {
 
 class Analyzer {
  public:
-  explicit Analyzer(Ctx& cx);
+  // With `defer_bodies`, lambdas at top level (no enclosing lexical variables) are analysed
+  // when first called rather than now: loading the prelude then costs little.
+  explicit Analyzer(Ctx& cx, bool defer_bodies = true);
   ~Analyzer();
   Analyzer(const Analyzer&) = delete;
   Analyzer& operator=(const Analyzer&) = delete;
 
-  Code* analyze_toplevel(Value form);
+  Code* analyze_toplevel(Value form, const SourcePos* pos = nullptr);
 
  private:
   struct Scope {
@@ -97,6 +99,7 @@ class Analyzer {
   VarAccess* lookup(Value symbol, VarAccess* out);
   uint32_t upval_index(LambdaInfo* l, VarInfo* v);
   void resolve();
+  bool at_top_level() const;
 
   template <class T>
   T* make() {
@@ -125,6 +128,10 @@ class Analyzer {
   Scope* scope_ = nullptr;
   SourcePos pos_;
   size_t depth_ = 0;
+  bool defer_bodies_;
 };
+
+// Analyses a deferred lambda (see Analyzer) in place; returns its body. Safe point.
+CodeBody* materialize(Ctx& cx, Code* code);
 
 }  // namespace arplan

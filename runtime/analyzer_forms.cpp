@@ -220,6 +220,14 @@ Node* Analyzer::analyze_lambda(Value name, Value lambda_list, Value body, bool m
   keep(code_value);  // the enclosing Code keeps the inner one alive
   auto* node = make<LambdaNode>();
   node->code = code;
+  if (defer_bodies_ && at_top_level()) {
+    Value form = rt_.cons(Value::object(rt_.intern(macro ? "%macro-lambda" : "%named-lambda")),
+                          rt_.cons(name, rt_.cons(lambda_list, body)));
+    roots_.push_back(form);
+    code->constants.push_back(form);
+    code->body->pos = pos_;
+    return node;
+  }
 
   LambdaInfo* outer_lambda = current_;
   Code* outer_code = current_code_;

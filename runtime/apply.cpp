@@ -4,6 +4,7 @@
 #include <new>
 #include <stdexcept>
 
+#include "runtime/analyzer.hpp"
 #include "runtime/node_types.hpp"
 #include "runtime/printer.hpp"
 
@@ -95,6 +96,10 @@ Value apply_function(Ctx& cx, Value* base, int nargs, const SourcePos* site) {
                     "not a function: " + print_to_string(cx, f, true));
   }
   CodeBody* b = f.as<Closure>()->code->body;
+  if (!b->body) {
+    cx.sp = base + 1 + nargs;
+    b = materialize(cx, f.as<Closure>()->code);
+  }
   if (cx.frames.size() >= cx.rt.limits.max_depth) too_deep(cx, site);
   cx.check_c_stack();
   cx.sp = base + 1 + nargs;

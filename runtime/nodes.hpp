@@ -107,7 +107,7 @@ struct Capture {
 
 struct CodeBody {
   std::vector<std::unique_ptr<Node>> nodes;  // every node of this lambda (not of inner ones)
-  Node* body = nullptr;
+  Node* body = nullptr;  // null while analysis is deferred: Code::constants[0] is the form
   LambdaList params;
   bool simple = true;          // required parameters only, none boxed or special
   std::vector<uint32_t> boxed_required;  // required parameter slots to box at entry
