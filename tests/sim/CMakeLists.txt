@@ -5,6 +5,7 @@ add_executable(sim_tests
   time_model_test.cpp
   world_file_test.cpp
   collision_test.cpp
+  manipulation_test.cpp
   navigation_test.cpp
   perception_test.cpp
   scenario_test.cpp
