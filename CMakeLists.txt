@@ -22,7 +22,12 @@ if(ARPLAN_SANITIZE OR ARPLAN_FUZZ)
   add_compile_definitions(ARPLAN_ASAN=1)
 endif()
 
+# Static Boost and libstdc++ keep `rpl` startup cheap: fewer shared objects to map and relocate.
+set(Boost_USE_STATIC_LIBS ON)
 find_package(Boost 1.74 REQUIRED COMPONENTS context)
+if(NOT ARPLAN_SANITIZE AND NOT ARPLAN_FUZZ)
+  add_link_options(-static-libstdc++ -static-libgcc)
+endif()
 
 enable_testing()
 include(GoogleTest)
@@ -36,6 +41,7 @@ endif()
 
 add_subdirectory(runtime)
 add_subdirectory(stdlib)
+add_subdirectory(reasoning/prolog)
 if(ARPLAN_BUILD_SIM)
   add_subdirectory(sim)
 endif()

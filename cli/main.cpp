@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cli/repl.hpp"
+#include "reasoning/prolog/prolog.hpp"
 #include "runtime/interpreter.hpp"
 
 namespace {
@@ -20,7 +21,7 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
 options:
   --max-steps N       stop with an error after N function calls and loop iterations
   --heap-cap MB       stop with an error when more than MB MiB of heap is live
-  --max-depth N       Lisp call depth limit (default 1000000)
+  --max-depth N       Lisp call depth limit (default 250000)
   --sandbox           no file system access from Lisp code
   -h, --help          this text
 
@@ -41,9 +42,14 @@ bool parse_count(const char* text, uint64_t* out) {
   return true;
 }
 
-}  // namespace
+// Exits without tearing down the heap object by object: the process is ending anyway.
+[[noreturn]] void finish(int status) {
+  std::cout.flush();
+  std::cerr.flush();
+  std::_Exit(status);
+}
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   arplan::Interpreter::Options options;
   std::vector<std::string> expressions;
   std::string file;
@@ -83,6 +89,7 @@ int main(int argc, char** argv) {
 
   try {
     arplan::Interpreter lisp(options);
+    arplan::install_prolog(lisp.runtime());
     if (!file.empty()) {
       lisp.load_file(file);
       std::cout.flush();
@@ -99,3 +106,7 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+}  // namespace
+
+int main(int argc, char** argv) { finish(run(argc, argv)); }

@@ -26,6 +26,7 @@ Heap::~Heap() {
     destroy(o);
     std::free(o);
   }
+  for (char* b : spare_blocks_) std::free(b);
 }
 
 void* Heap::allocate(size_t bytes) {
@@ -59,8 +60,14 @@ void* Heap::allocate_large(size_t bytes) {
 void* Heap::allocate_from_new_block(int cls) {
   if (over_cap(kBlockBytes)) throw std::bad_alloc();
   sync_bump_limits();
-  char* mem = static_cast<char*>(std::malloc(kBlockBytes));
-  if (!mem) throw std::bad_alloc();
+  char* mem;
+  if (!spare_blocks_.empty()) {
+    mem = spare_blocks_.back();
+    spare_blocks_.pop_back();
+  } else {
+    mem = static_cast<char*>(std::malloc(kBlockBytes));
+    if (!mem) throw std::bad_alloc();
+  }
   size_t slot = static_cast<size_t>(cls + 1) * 16;
   blocks_.push_back({mem, cls, 0});
   bump_block_[cls] = blocks_.size() - 1;
@@ -185,7 +192,8 @@ void Heap::destroy(Object* o) {
   o->type = Type::Free;
 }
 
-// Empty blocks go back to the C allocator, so a burst of garbage does not pin memory.
+// Empty blocks go back to the C allocator, so a burst of garbage does not pin memory; a few
+// are kept, since a program that churns would otherwise fault the same pages in again.
 void Heap::sweep() {
   sync_bump_limits();
   size_t live = 0;
@@ -216,7 +224,10 @@ void Heap::sweep() {
     bool bumping = b.memory == bump_memory[b.size_class];
     if (block_live == 0) {
       if (bumping) bump_[b.size_class] = bump_end_[b.size_class] = nullptr;
-      std::free(b.memory);
+      if (spare_blocks_.size() < kSpareBlocks)
+        spare_blocks_.push_back(b.memory);
+      else
+        std::free(b.memory);
       continue;
     }
     free_[b.size_class] = block_head;

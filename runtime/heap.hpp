@@ -109,6 +109,8 @@ class Heap {
   char* bump_end_[kNumClasses] = {};
   size_t bump_block_[kNumClasses] = {};  // index in blocks_ of the block being bumped through
   std::vector<Block> blocks_;
+  std::vector<char*> spare_blocks_;  // emptied blocks kept for reuse (up to kSpareBlocks)
+  static constexpr size_t kSpareBlocks = 32;
   std::vector<std::pair<Object*, size_t>> large_;
   uint8_t last_size_class_ = 0;
   size_t since_gc_ = 0;
