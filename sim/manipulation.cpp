@@ -17,9 +17,70 @@ constexpr ClassMask kArmObstacles = mask_of(ObjectClass::Wall) | mask_of(ObjectC
                                     mask_of(ObjectClass::Obstacle) | mask_of(ObjectClass::Cup) |
                                     mask_of(ObjectClass::RobotBase);
 
-// The first thing `arm` touches in posture q. The target cup may touch the hand and fingers
-// (that is the grasp) but not the upper arm or forearm.
-std::optional<int> arm_collision(SimWorld& w, Arm arm, const JointVector& q, int target) {
+// Closest distance between segments [p1, q1] and [p2, q2] (Ericson, Real-Time Collision
+// Detection, 5.1.9), for arm-against-arm tests, which are not objects in the scene.
+double segment_distance(const Eigen::Vector3d& p1, const Eigen::Vector3d& q1,
+                        const Eigen::Vector3d& p2, const Eigen::Vector3d& q2) {
+  const Eigen::Vector3d d1 = q1 - p1, d2 = q2 - p2, r = p1 - p2;
+  const double a = d1.squaredNorm(), e = d2.squaredNorm(), f = d2.dot(r);
+  double s = 0, t = 0;
+  if (a < 1e-12 && e < 1e-12) return r.norm();
+  if (a < 1e-12) {
+    t = std::clamp(f / e, 0.0, 1.0);
+  } else {
+    const double c = d1.dot(r);
+    if (e < 1e-12) {
+      s = std::clamp(-c / a, 0.0, 1.0);
+    } else {
+      const double b = d1.dot(d2), denom = a * e - b * b;
+      s = denom > 1e-12 ? std::clamp((b * f - c * e) / denom, 0.0, 1.0) : 0.0;
+      t = (b * s + f) / e;
+      if (t < 0) {
+        t = 0;
+        s = std::clamp(-c / a, 0.0, 1.0);
+      } else if (t > 1) {
+        t = 1;
+        s = std::clamp((b - c) / a, 0.0, 1.0);
+      }
+    }
+  }
+  return ((p1 + s * d1) - (p2 + t * d2)).norm();
+}
+
+// An arm as capsules in the world, for arm-against-arm tests: upper arm, forearm, palm, each
+// finger along its length, and the cup it carries standing upright between the fingers.
+std::vector<Capsule> arm_envelope(SimWorld& w, Arm arm, const JointVector& q) {
+  const RobotSpec& s = w.robot_spec();
+  ChainFrames f;
+  w.kinematics().chain(arm).forward(q, f);
+  const Frame3 B = planar_frame(w.robot_pose());
+  const Eigen::Vector3d shoulder = B * f[1].p, elbow = B * f[2].p, wrist = B * f[3].p;
+  const Frame3 tool = B * f[kArmJoints];
+  const Eigen::Vector3d along = tool.R.col(0), across = tool.R.col(1);
+  const Eigen::Vector3d palm =
+      tool.p - (s.finger_length / 2 + kPalmClearance + s.wrist_radius) * along;
+  std::vector<Capsule> c{{shoulder, elbow, s.upper_arm_radius},
+                         {elbow, wrist, s.forearm_radius},
+                         {wrist, palm, s.wrist_radius}};
+  for (double side : {-1.0, 1.0}) {
+    const Eigen::Vector3d mid =
+        tool.p + side * (s.finger_opening / 2 + s.finger_width / 2) * across;
+    c.push_back({mid - s.finger_length / 2 * along, mid + s.finger_length / 2 * along,
+                 s.finger_height / 2});
+  }
+  if (const std::string& held = w.arm(arm).holding; !held.empty()) {
+    const CupState& cup = *w.cup(held);
+    const Eigen::Vector3d base(cup.position.x, cup.position.y, cup.position.z);
+    const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+    c.push_back({base + cup.radius * up, base + std::max(cup.radius, cup.height - cup.radius) * up,
+                 cup.radius});
+  }
+  return c;
+}
+
+// What `arm` touches in posture q, by name. The target cup may touch the hand and fingers (that
+// is the grasp) but not the upper arm or forearm.
+std::optional<std::string> arm_collision(SimWorld& w, Arm arm, const JointVector& q, int target) {
   const RobotSpec& s = w.robot_spec();
   ChainFrames f;
   w.kinematics().chain(arm).forward(q, f);
@@ -27,21 +88,29 @@ std::optional<int> arm_collision(SimWorld& w, Arm arm, const JointVector& q, int
   const Eigen::Vector3d shoulder = B * f[1].p, elbow = B * f[2].p, wrist = B * f[3].p;
   const Frame3 tool = B * f[kArmJoints];
   const CollisionScene& scene = w.scene();
-  if (auto h = scene.first_hit(Capsule{shoulder, elbow, s.upper_arm_radius}, kArmObstacles)) {
-    return h;
-  }
-  if (auto h = scene.first_hit(Capsule{elbow, wrist, s.forearm_radius}, kArmObstacles)) return h;
+  std::optional<int> hit =
+      scene.first_hit(Capsule{shoulder, elbow, s.upper_arm_radius}, kArmObstacles);
+  if (!hit) hit = scene.first_hit(Capsule{elbow, wrist, s.forearm_radius}, kArmObstacles);
   const Eigen::Vector3d palm =
       tool.p - (s.finger_length / 2 + kPalmClearance + s.wrist_radius) * tool.R.col(0);
-  if (auto h = scene.first_hit(Capsule{wrist, palm, s.wrist_radius}, kArmObstacles, target)) {
-    return h;
-  }
+  if (!hit) hit = scene.first_hit(Capsule{wrist, palm, s.wrist_radius}, kArmObstacles, target);
   for (double side : {-1.0, 1.0}) {
+    if (hit) break;
     Box finger;
     finger.pose = tool;
     finger.pose.p += side * (s.finger_opening / 2 + s.finger_width / 2) * tool.R.col(1);
     finger.size = {s.finger_length, s.finger_width, s.finger_height};
-    if (auto h = scene.first_hit(finger, kArmObstacles, target)) return h;
+    hit = scene.first_hit(finger, kArmObstacles, target);
+  }
+  if (hit) return scene.name(*hit);
+  const Arm other = arm == Arm::Left ? Arm::Right : Arm::Left;
+  const auto mine = arm_envelope(w, arm, q), theirs = arm_envelope(w, other, w.arm(other).q);
+  for (const Capsule& a : mine) {
+    for (const Capsule& b : theirs) {
+      if (segment_distance(a.a, a.b, b.a, b.b) < a.radius + b.radius) {
+        return std::string(arm_name(other)) + "-arm";
+      }
+    }
   }
   return std::nullopt;
 }
@@ -60,7 +129,7 @@ void carry_along(SimWorld& w, Arm arm) {
 }
 
 // Drives `arm` to `to`, stopping short of the first collision. Charges the time either way.
-std::optional<int> move_arm(SimWorld& w, Arm arm, const JointVector& to, int target) {
+std::optional<std::string> move_arm(SimWorld& w, Arm arm, const JointVector& to, int target) {
   const TimeModel& tm = w.time_model();
   const JointVector from = w.arm(arm).q;
   const double travel = joint_travel(from, to);
@@ -77,7 +146,7 @@ std::optional<int> move_arm(SimWorld& w, Arm arm, const JointVector& to, int tar
       SimEvent e;
       e.kind = EventKind::Collision;
       e.subject = std::string(arm_name(arm)) + "-arm";
-      e.other = w.scene().name(*hit);
+      e.other = *hit;
       e.pose = w.robot_pose();
       w.emit(e);
       return hit;
@@ -175,9 +244,8 @@ ManipulationResult reach_and_grasp(SimWorld& w, Arm arm, const std::string& obje
 
   for (const JointVector& q : {ik_pre.q, ik_grasp.q}) {
     if (auto hit = move_arm(w, arm, q, cup->scene_id)) {
-      const std::string name = w.scene().name(*hit);
       retract_home(w, arm);
-      return grasp_failed(w, t0, arm, object, Reason::Collision, name);
+      return grasp_failed(w, t0, arm, object, Reason::Collision, *hit);
     }
   }
   w.advance(w.time_model().gripper_close);
@@ -226,10 +294,12 @@ ManipulationResult lift(SimWorld& w, Arm arm) {
     r.reason = Reason::IkFailure;
     return finish(w, t0, r);
   }
-  if (auto hit = move_arm(w, arm, ik.q, -1)) {
-    r.reason = Reason::Collision;
-    r.collided_with = w.scene().name(*hit);
-    return finish(w, t0, r);
+  for (const JointVector& q : {ik.q, carry_posture(w.robot_spec(), arm)}) {
+    if (auto hit = move_arm(w, arm, q, -1)) {
+      r.reason = Reason::Collision;
+      r.collided_with = *hit;
+      return finish(w, t0, r);
+    }
   }
   SimEvent e;
   e.kind = EventKind::ObjectLifted;
@@ -278,7 +348,7 @@ ManipulationResult put_down(SimWorld& w, Arm arm, Vec2 place) {
   for (const JointVector& q : {ik_above.q, ik_place.q}) {
     if (auto hit = move_arm(w, arm, q, -1)) {
       r.reason = Reason::Collision;
-      r.collided_with = w.scene().name(*hit);
+      r.collided_with = *hit;
       return finish(w, t0, r);
     }
   }

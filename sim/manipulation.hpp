@@ -19,6 +19,7 @@ struct ManipulationResult {
 // `estimate` is the believed centre of the cup's base, as perception reported it.
 ManipulationResult reach_and_grasp(SimWorld& world, Arm arm, const std::string& object,
                                    const Vec3& estimate);
+// Raises the carried cup off its support, then brings it in to the carry posture.
 ManipulationResult lift(SimWorld& world, Arm arm);
 // Sets the carried cup down with its base centre at `place` on whatever table is there, then
 // returns the arm to its home posture.

@@ -44,6 +44,9 @@ struct RobotSpec {
       {{-0.50, 0.10}, {-1.60, 1.60}, {-2.80, 2.80}, {-2.90, 2.90}, {-2.00, 2.00}, {-2.90, 2.90}}};
   // Folded up with the hand tilted upwards, clear of a table and the cups on it in front.
   JointVector home{0.0, -1.3, 2.7, 0.0, -1.9, 0.0};
+  // Folded the same way with the hand level, so a carried cup stays upright above table height
+  // and clear of the other arm's reach.
+  JointVector carry{0.0, -1.3, 2.7, 0.0, -1.4, 0.0};
 };
 
 // The limits and home posture of `arm`, mirrored for the right arm.
@@ -55,13 +58,15 @@ inline std::array<JointRange, kArmJoints> joint_limits(const RobotSpec& s, Arm a
   return l;
 }
 
-inline JointVector home_posture(const RobotSpec& s, Arm arm) {
-  JointVector q = s.home;
+inline JointVector mirrored(JointVector q, Arm arm) {
   if (arm == Arm::Right) {
     for (int j : {0, 3, 5}) q[j] = -q[j];
   }
   return q;
 }
+
+inline JointVector home_posture(const RobotSpec& s, Arm arm) { return mirrored(s.home, arm); }
+inline JointVector carry_posture(const RobotSpec& s, Arm arm) { return mirrored(s.carry, arm); }
 
 inline Vec3 shoulder_position(const RobotSpec& s, Arm arm) {
   Vec3 p = s.left_shoulder;

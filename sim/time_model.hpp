@@ -8,12 +8,12 @@ namespace arplan::sim {
 struct TimeModel {
   // Navigation: localising, planning and settling cost a fixed overhead per goal, so a short
   // hop costs nearly as much as a long drive, as the paper observed.
-  double navigation_overhead = 11.0;  // s
+  double navigation_overhead = 10.6;  // s
   double forward_speed = 0.35;        // m/s
   double turn_speed = 0.6;            // rad/s
-  double perceive = 2.0;              // s per perception request
-  double arm_joint_speed = 0.8;       // rad/s for the joint that moves furthest
-  double arm_settle = 0.5;            // s at the end of each arm motion
+  double perceive = 1.5;              // s per perception request
+  double arm_joint_speed = 1.0;       // rad/s for the joint that moves furthest
+  double arm_settle = 0.4;            // s at the end of each arm motion
   double gripper_close = 1.0;         // s
   double gripper_open = 0.7;          // s
 };

@@ -80,5 +80,21 @@ TEST(Collision, TheSameGraspWithoutTheBlockerSucceeds) {
   EXPECT_EQ(w.arm(Arm::Left).holding, "cup");
 }
 
+TEST(Collision, OneHandCannotReachWhereTheOtherHandIs) {
+  WorldSpec spec = testing::one_table_room();
+  spec.cups[0].position = {0.0, 0.1};
+  spec.cups.push_back({"next", "table", {0.16, 0.1}, 0.04, 0.10});
+  SimWorld w(spec, 1);
+  ASSERT_EQ(w.place_robot({0.08, -0.45, kPi / 2}), Reason::None);
+  // The left hand closes on its cup and stays there, not lifted.
+  ASSERT_TRUE(reach_and_grasp(w, Arm::Left, "cup", w.cup("cup")->position).ok());
+  const ManipulationResult r = reach_and_grasp(w, Arm::Right, "next", w.cup("next")->position);
+  EXPECT_EQ(r.reason, Reason::Collision);
+  EXPECT_EQ(r.collided_with, "left-arm");
+  // Once the left arm has lifted its cup into the carry posture the right arm gets through.
+  ASSERT_TRUE(lift(w, Arm::Left).ok());
+  EXPECT_TRUE(reach_and_grasp(w, Arm::Right, "next", w.cup("next")->position).ok());
+}
+
 }  // namespace
 }  // namespace arplan::sim

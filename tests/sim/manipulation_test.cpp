@@ -21,7 +21,10 @@ TEST(Manipulation, GraspLiftAndPutDownMoveTheTrueCup) {
   EXPECT_EQ(w.cup("cup")->held_by, Arm::Left);
   const double z_held = w.cup("cup")->position.z;
   ASSERT_TRUE(lift(w, Arm::Left).ok());
-  EXPECT_NEAR(w.cup("cup")->position.z - z_held, w.robot_spec().lift_height, 1e-3);
+  // Off the table and brought in to the carry posture, clear of the table top.
+  EXPECT_EQ(w.arm(Arm::Left).q, carry_posture(w.robot_spec(), Arm::Left));
+  EXPECT_GT(w.cup("cup")->position.z, z_held + 0.03);
+  EXPECT_LT(w.cup("cup")->position.y, 0.0);
   const ManipulationResult put = put_down(w, Arm::Left, {0.05, 0.2});
   ASSERT_TRUE(put.ok()) << reason_name(put.reason);
   const CupState& c = *w.cup("cup");
