@@ -61,23 +61,27 @@ void cup_marker(RasterImage& img, const View& v, Vec2 c, double radius) {
   img.fill_circle(p.x, p.y, r, kCup);
 }
 
-void axes(RasterImage& img, const View& v, double x0, double x1, double y0, double y1,
-          double step) {
+// Ticks every `step` metres along the bottom and left of the box [x0, x1] x [y0, y1], drawn
+// `margin` pixels outside it (the world picture has its walls there).
+void axes(RasterImage& img, const View& v, double x0, double x1, double y0, double y1, double step,
+          double margin = 0) {
   const PixelPoint a = v.px({x0, y0}), b = v.px({x1, y1});
-  img.outline_polygon({{a.x, b.y}, {b.x, b.y}, {b.x, a.y}, {a.x, a.y}}, kInk, 1);
+  if (margin == 0) img.outline_polygon({{a.x, b.y}, {b.x, b.y}, {b.x, a.y}, {a.x, a.y}}, kInk, 1);
   char label[32];
-  for (double x = std::ceil(x0 / step - 1e-9) * step; x <= x1 + 1e-9; x += step) {
-    const PixelPoint p = v.px({x, y0});
-    img.line(p.x, p.y, p.x, p.y + 5, kInk);
-    std::snprintf(label, sizeof label, "%.2f", x);
-    img.text(static_cast<int>(p.x) - RasterImage::text_width(label) / 2, static_cast<int>(p.y) + 8,
+  for (long i = std::lround(std::ceil(x0 / step - 1e-9)); i * step <= x1 + 1e-9; ++i) {
+    const PixelPoint p = v.px({i * step, y0});
+    const double y = p.y + margin;
+    img.line(p.x, y, p.x, y + 5, kInk);
+    std::snprintf(label, sizeof label, "%.2f", i * step);
+    img.text(static_cast<int>(p.x) - RasterImage::text_width(label) / 2, static_cast<int>(y) + 8,
              label, kInk);
   }
-  for (double y = std::ceil(y0 / step - 1e-9) * step; y <= y1 + 1e-9; y += step) {
-    const PixelPoint p = v.px({x0, y});
-    img.line(p.x - 5, p.y, p.x, p.y, kInk);
-    std::snprintf(label, sizeof label, "%.2f", y);
-    img.text(static_cast<int>(p.x) - 8 - RasterImage::text_width(label), static_cast<int>(p.y) - 3,
+  for (long i = std::lround(std::ceil(y0 / step - 1e-9)); i * step <= y1 + 1e-9; ++i) {
+    const PixelPoint p = v.px({x0, i * step});
+    const double x = p.x - margin;
+    img.line(x - 5, p.y, x, p.y, kInk);
+    std::snprintf(label, sizeof label, "%.2f", i * step);
+    img.text(static_cast<int>(x) - 8 - RasterImage::text_width(label), static_cast<int>(p.y) - 3,
              label, kInk);
   }
 }
@@ -109,8 +113,8 @@ RasterImage render_world(const WorldSpec& w, const Pose2& robot, const std::vect
   const double t = room.wall_thickness;
   const double scale =
       std::clamp(900.0 / std::max(room.max.x - room.min.x, room.max.y - room.min.y), 20.0, 200.0);
-  const View v{room.min.x - t, room.max.y + t, scale, 60, 40};
-  const int width = static_cast<int>((room.max.x - room.min.x + 2 * t) * scale) + 90;
+  const View v{room.min.x - t, room.max.y + t, scale, 80, 40};
+  const int width = static_cast<int>((room.max.x - room.min.x + 2 * t) * scale) + 110;
   const int height = static_cast<int>((room.max.y - room.min.y + 2 * t) * scale) + 80;
   RasterImage img(width, height, {255, 255, 255});
   const PixelPoint o0 = v.px({room.min.x - t, room.max.y + t});
@@ -145,7 +149,7 @@ RasterImage render_world(const WorldSpec& w, const Pose2& robot, const std::vect
   img.fill_circle(rp.x, rp.y, spec.base_radius * scale - 2, {200, 215, 240});
   const PixelPoint nose = v.px(to_world(robot, {spec.base_radius, 0}));
   img.line(rp.x, rp.y, nose.x, nose.y, kInk, 3);
-  axes(img, v, room.min.x, room.max.x, room.min.y, room.max.y, 1.0);
+  axes(img, v, room.min.x, room.max.x, room.min.y, room.max.y, 1.0, t * scale);
   img.text(60, 12, "world " + w.name + (path.empty() ? "" : " with planned path"), kInk, 2);
   return img;
 }
