@@ -18,6 +18,9 @@ add_library(arplan_sim_simbody OBJECT robot_kinematics.cpp)
 set_target_properties(arplan_sim_simbody PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
 target_include_directories(arplan_sim_simbody PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(arplan_sim_simbody PRIVATE ${Simbody_LIBRARIES} Eigen3::Eigen)
+# Simbody views a Rotation's storage as rows and vectors; once inlined (notably under the
+# sanitizers) GCC 12 reports that as out of bounds inside Simbody's own headers.
+target_compile_options(arplan_sim_simbody PRIVATE -Wno-array-bounds)
 
 add_library(arplan_sim
   $<TARGET_OBJECTS:arplan_sim_simbody>
