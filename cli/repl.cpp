@@ -72,7 +72,8 @@ void evaluate(Interpreter& lisp, const std::string& code, bool timed) {
     std::cerr << e.what() << "\n";
   }
   if (timed) {
-    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "; " << ms << " ms\n";
   }
 }

@@ -120,7 +120,8 @@ Node* Analyzer::analyze_progn(Value forms) {
 }
 
 Node* Analyzer::analyze_body(Value forms) {
-  while (forms.is_cons() && car(forms).is_cons() && car(car(forms)) == Value::object(rt_.sym.declare))
+  while (forms.is_cons() && car(forms).is_cons() &&
+         car(car(forms)) == Value::object(rt_.sym.declare))
     forms = cdr(forms);
   return analyze_progn(forms);
 }
@@ -194,10 +195,10 @@ Node* Analyzer::maybe_primitive(Symbol* s, Value args) {
     int arity;
   };
   static constexpr Entry kPrimitives[] = {
-      {"+", Op::kAdd, 2},   {"-", Op::kSub, 2},     {"*", Op::kMul, 2},   {"<", Op::kLt, 2},
-      {">", Op::kGt, 2},    {"<=", Op::kLe, 2},     {">=", Op::kGe, 2},   {"=", Op::kNumEq, 2},
-      {"1+", Op::kInc, 1},  {"1-", Op::kDec, 1},    {"car", Op::kCar, 1}, {"cdr", Op::kCdr, 1},
-      {"cons", Op::kCons, 2}, {"eq", Op::kEq, 2},   {"not", Op::kNot, 1}, {"null", Op::kNot, 1},
+      {"+", Op::kAdd, 2},     {"-", Op::kSub, 2},  {"*", Op::kMul, 2},   {"<", Op::kLt, 2},
+      {">", Op::kGt, 2},      {"<=", Op::kLe, 2},  {">=", Op::kGe, 2},   {"=", Op::kNumEq, 2},
+      {"1+", Op::kInc, 1},    {"1-", Op::kDec, 1}, {"car", Op::kCar, 1}, {"cdr", Op::kCdr, 1},
+      {"cons", Op::kCons, 2}, {"eq", Op::kEq, 2},  {"not", Op::kNot, 1}, {"null", Op::kNot, 1},
   };
   if (!s->value.is(Type::Native)) return nullptr;
   int nargs = 0;

@@ -334,7 +334,8 @@ void Analyzer::parse_lambda_list(Value list, LambdaList& out, bool destructuring
       state = Whole;
     } else if (s && s->name == "&environment") {
       p = cdr(p);  // no environments here: the variable is ignored
-    } else if (!item.is(Type::Symbol) && !(item.is_cons() && (destructuring || state != Required))) {
+    } else if (!item.is(Type::Symbol) &&
+               !(item.is_cons() && (destructuring || state != Required))) {
       syntax_error("malformed lambda list", list);
     } else {
       switch (state) {
@@ -402,7 +403,8 @@ Node* Analyzer::analyze_block(Value form) {
 
 Node* Analyzer::analyze_return_from(Value form) {
   size_t n = count(form);
-  if (n < 2 || n > 3) syntax_error("malformed return-from: expected (return-from name [value])", form);
+  if (n < 2 || n > 3)
+    syntax_error("malformed return-from: expected (return-from name [value])", form);
   Value name = car(cdr(form));
   for (Scope* s = scope_; s; s = s->parent) {
     for (auto& [block_name, token] : s->blocks) {
@@ -425,7 +427,8 @@ Node* Analyzer::analyze_return_from(Value form) {
 }
 
 Node* Analyzer::analyze_handler_case(Value form) {
-  if (count(form) < 2) syntax_error("malformed handler-case: expected (handler-case form clauses...)", form);
+  if (count(form) < 2)
+    syntax_error("malformed handler-case: expected (handler-case form clauses...)", form);
   auto* node = make<HandlerCaseNode>();
   node->body = analyze(car(cdr(form)));
   for (Value p = cdr(cdr(form)); p.is_cons(); p = cdr(p)) {
@@ -455,7 +458,8 @@ Node* Analyzer::analyze_handler_case(Value form) {
 
 Node* Analyzer::analyze_multiple_value_bind(Value form) {
   if (count(form) < 3 || !car(cdr(form)).is_list())
-    syntax_error("malformed multiple-value-bind: expected (multiple-value-bind (vars) form body...)", form);
+    syntax_error(
+        "malformed multiple-value-bind: expected (multiple-value-bind (vars) form body...)", form);
   auto* node = make<MultipleValueBindNode>();
   node->form = analyze(nth(form, 2));
   scopes_.push_back(std::make_unique<Scope>(Scope{scope_, current_, {}, {}}));
@@ -468,7 +472,9 @@ Node* Analyzer::analyze_multiple_value_bind(Value form) {
 }
 
 Node* Analyzer::analyze_destructuring_bind(Value form) {
-  if (count(form) < 3) syntax_error("malformed destructuring-bind: expected (destructuring-bind pattern form body...)", form);
+  if (count(form) < 3)
+    syntax_error("malformed destructuring-bind: expected (destructuring-bind pattern form body...)",
+                 form);
   auto* node = make<DestructuringBindNode>();
   node->value = analyze(nth(form, 2));
   scopes_.push_back(std::make_unique<Scope>(Scope{scope_, current_, {}, {}}));
@@ -503,7 +509,8 @@ Value Analyzer::expand_quasiquote(Value form, int depth) {
   if (!form.is_cons()) {
     if (form.is(Type::Symbol) || form.is_nil()) return q(form);
     if (form.is(Type::Vector)) {
-      Value items = vector_to_list(rt, form.as<Vector>()->items.data(), form.as<Vector>()->items.size());
+      Value items =
+          vector_to_list(rt, form.as<Vector>()->items.data(), form.as<Vector>()->items.size());
       return rt.list({Value::object(rt.intern("coerce")), expand_quasiquote(items, depth),
                       q(Value::object(rt.intern("vector")))});
     }
@@ -538,9 +545,11 @@ Value Analyzer::expand_quasiquote(Value form, int depth) {
                car(cdr(item)).is_cons() &&
                car(car(cdr(item))) == Value::object(rt.sym.unquote_splicing)) {
       // ,,@x inside a nested quasiquote: one ,e per element e of x.
-      parts.push_back(rt.list({Value::object(rt.intern("%qq-unquote-each")), car(cdr(car(cdr(item))))}));
+      parts.push_back(
+          rt.list({Value::object(rt.intern("%qq-unquote-each")), car(cdr(car(cdr(item))))}));
     } else {
-      parts.push_back(rt.list({Value::object(rt.intern("%qq-list")), expand_quasiquote(item, depth)}));
+      parts.push_back(
+          rt.list({Value::object(rt.intern("%qq-list")), expand_quasiquote(item, depth)}));
     }
   }
   if (!p.is_nil()) parts.push_back(q(p));

@@ -75,9 +75,9 @@ void charge_step_slow(Ctx& cx) {
   if (rt.interrupt_requested.exchange(false, std::memory_order_relaxed))
     signal_error(cx, rt.sym.interrupted, "interrupted");
   if (rt.limits.step_budget && rt.steps_taken > rt.limits.step_budget)
-    signal_error(cx, rt.sym.step_budget_exhausted,
-                 "step budget exhausted: more than " + std::to_string(rt.limits.step_budget) +
-                     " steps");
+    signal_error(
+        cx, rt.sym.step_budget_exhausted,
+        "step budget exhausted: more than " + std::to_string(rt.limits.step_budget) + " steps");
   if (rt.limits.step_budget && rt.next_poll > rt.limits.step_budget + 1)
     rt.next_poll = rt.limits.step_budget + 1;
 }
@@ -167,8 +167,7 @@ void bind_param(Ctx& cx, Value* fp, const Param& p, Value v, const SourcePos& po
   for (; tail.is_cons(); tail = tail.as<Cons>()->cdr, ++n) cx.push(tail.as<Cons>()->car);
   if (!tail.is_nil())
     signal_error_at(cx, pos, cx.rt.sym.program_error,
-                    "cannot destructure " + print_to_string(cx, v, true) +
-                        ": not a proper list");
+                    "cannot destructure " + print_to_string(cx, v, true) + ": not a proper list");
   bind_lambda_list(cx, fp, *p.sub, items, static_cast<int>(n), v, pos);
 }
 

@@ -145,7 +145,8 @@ Value make_condition_from(Ctx& cx, Value type, const Value* initargs, int n) {
     for (Value p = initforms; p.is_cons(); p = cdr(p)) {
       Value initarg = car(car(p));
       bool given = false;
-      for (Value q = slots; q.is_cons() && cdr(q).is_cons(); q = cdr(cdr(q))) given = given || car(q) == initarg;
+      for (Value q = slots; q.is_cons() && cdr(q).is_cons(); q = cdr(cdr(q)))
+        given = given || car(q) == initarg;
       if (given) continue;
       Value v = cx.call(cdr(car(p)), {});
       slots = cx.rt.cons(initarg, cx.rt.cons(v, slots));
@@ -179,7 +180,8 @@ Value native_error(Ctx& cx, const Value* args, int nargs) {
     std::string message = text.is(Type::String) ? text.as<String>()->data : "error";
     signal_error(cx, cx.rt.sym.simple_error, message);
   }
-  if (datum.is(Type::Symbol)) throw_condition(cx, make_condition_from(cx, datum, args + 1, nargs - 1));
+  if (datum.is(Type::Symbol))
+    throw_condition(cx, make_condition_from(cx, datum, args + 1, nargs - 1));
   type_error(cx, datum, "a condition, a condition type or a format string");
 }
 
@@ -187,7 +189,8 @@ Value condition_from_designator(Ctx& cx, Symbol* default_type, const Value* args
   Value datum = args[0];
   if (datum.is(Type::Condition)) return datum;
   if (datum.is(Type::Symbol)) return make_condition_from(cx, datum, args + 1, nargs - 1);
-  if (!datum.is(Type::String)) type_error(cx, datum, "a condition, a condition type or a format string");
+  if (!datum.is(Type::String))
+    type_error(cx, datum, "a condition, a condition type or a format string");
   Value text = format_message(cx, datum, args + 1, nargs - 1);
   return make_condition(cx, Value::object(default_type),
                         text.is(Type::String) ? text.as<String>()->data : "");
@@ -347,8 +350,9 @@ void install_evaluator(Runtime& rt) {
   rt.define_native("values-list", native_values_list, 1,
                    "(values-list list) returns the elements of list as values.");
   rt.define_native("%throw", native_throw, 2, "Exits to (catch tag ...) with a list of values.");
-  rt.define_native("signal", native_signal, Arity::at_least(1),
-                   "(signal condition-or-type ...) hands a condition to an active handler, if any.");
+  rt.define_native(
+      "signal", native_signal, Arity::at_least(1),
+      "(signal condition-or-type ...) hands a condition to an active handler, if any.");
   rt.define_native("error", native_error, Arity::at_least(1),
                    "(error \"control\" args...) or (error 'type :initarg v ...) signals an error.");
   rt.define_native("warn", native_warn, Arity::at_least(1),

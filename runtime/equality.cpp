@@ -1,6 +1,7 @@
 // eql, equal and equalp, and the hashing that hash tables of each test use (the evaluator and
-// the hash tables need them, so they are core). Structural comparison walks an explicit work list rather than the C stack, so a 1e6-deep nested list
-// compares fine; hashing looks only at a bounded prefix of a structure for the same reason.
+// the hash tables need them, so they are core). Structural comparison walks an explicit work list
+// rather than the C stack, so a 1e6-deep nested list compares fine; hashing looks only at a bounded
+// prefix of a structure for the same reason.
 #include <bit>
 #include <cmath>
 #include <cstring>

@@ -1,11 +1,12 @@
 // Node evaluation for the control forms (let, loops, blocks, unwinding, handlers, multiple
 // values) and the evaluator's entry points. Non-local exits are C++ exceptions; every catch
 // site restores the context's stacks with ContextState before running Lisp code again.
+#include "runtime/eval.hpp"
+
 #include <fstream>
 #include <sstream>
 
 #include "runtime/analyzer.hpp"
-#include "runtime/eval.hpp"
 #include "runtime/node_types.hpp"
 #include "runtime/printer.hpp"
 #include "runtime/reader.hpp"
@@ -290,8 +291,7 @@ Value DestructuringBindNode::eval(Ctx& cx, Value* fp) const {
   if (!tail.is_nil()) {
     if (!pattern.has_rest)
       signal_error_at(cx, pos, cx.rt.sym.program_error,
-                      "cannot destructure " + print_to_string(cx, v, true) +
-                          ": not a proper list");
+                      "cannot destructure " + print_to_string(cx, v, true) + ": not a proper list");
   }
   size_t dynamic_depth = cx.dynamic.size();
   bind_lambda_list(cx, fp, pattern, items, static_cast<int>(n), whole ? w : v, pos);

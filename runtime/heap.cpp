@@ -79,7 +79,9 @@ void* Heap::allocate_from_new_block(int cls) {
 // Records in each bump block how far its slots have been handed out.
 void Heap::sync_bump_limits() {
   for (int cls = 0; cls < kNumClasses; ++cls)
-    if (bump_[cls]) blocks_[bump_block_[cls]].initialized = static_cast<size_t>(bump_[cls] - blocks_[bump_block_[cls]].memory);
+    if (bump_[cls])
+      blocks_[bump_block_[cls]].initialized =
+          static_cast<size_t>(bump_[cls] - blocks_[bump_block_[cls]].memory);
 }
 
 void Heap::trace_children(Object* o, Marker& m) {

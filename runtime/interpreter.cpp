@@ -127,20 +127,19 @@ Handle Interpreter::call(std::string_view function_name, const Args& args) {
 
 Handle Interpreter::call(const Handle& function, const Args& args) {
   return Handle(*rt_, guarded(*rt_, [&](Ctx& cx) {
-                  Value f = function.get();
-                  if (f.is(Type::Symbol)) f = cx.symbol_value(f.as<Symbol>());
-                  if (!is_function(f))
-                    type_error(cx, function.get(), "a function or a symbol naming one");
-                  StackMark mark(cx);
-                  Value* base = cx.sp;
-                  for (const Handle& h : args) cx.push(h.get());
-                  return cx.call(f, base, static_cast<int>(args.size()));
-                }));
+    Value f = function.get();
+    if (f.is(Type::Symbol)) f = cx.symbol_value(f.as<Symbol>());
+    if (!is_function(f)) type_error(cx, function.get(), "a function or a symbol naming one");
+    StackMark mark(cx);
+    Value* base = cx.sp;
+    for (const Handle& h : args) cx.push(h.get());
+    return cx.call(f, base, static_cast<int>(args.size()));
+  }));
 }
 
 Handle Interpreter::integer(int64_t n) {
-  if (!fits_fixnum(n)) throw Error("error: integer out of range", "arithmetic-error",
-                                   "integer out of range", {});
+  if (!fits_fixnum(n))
+    throw Error("error: integer out of range", "arithmetic-error", "integer out of range", {});
   return Handle(*rt_, Value::fixnum(n));
 }
 Handle Interpreter::real(double d) { return Handle(*rt_, rt_->make_float(d)); }

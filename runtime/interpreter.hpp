@@ -44,9 +44,9 @@ class Interpreter {
  public:
   struct Options {
     Limits limits;
-    bool sandboxed = false;           // no file system access from Lisp (load, files)
-    std::ostream* output = nullptr;   // *standard-output*; std::cout when null
-    std::ostream* errors = nullptr;   // *error-output*; std::cerr when null
+    bool sandboxed = false;          // no file system access from Lisp (load, files)
+    std::ostream* output = nullptr;  // *standard-output*; std::cout when null
+    std::ostream* errors = nullptr;  // *error-output*; std::cerr when null
   };
   Interpreter();
   explicit Interpreter(Options options);

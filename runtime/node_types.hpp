@@ -143,7 +143,23 @@ struct GlobalCallNode : Node {
 // A call to a core primitive (+ - < car ...) with a fixnum/cons fast path. It re-checks that
 // the symbol still names the original primitive, so redefinition keeps working.
 struct PrimitiveCallNode : Node {
-  enum Op : uint8_t { kAdd, kSub, kMul, kLt, kGt, kLe, kGe, kNumEq, kInc, kDec, kCar, kCdr, kCons, kEq, kNot };
+  enum Op : uint8_t {
+    kAdd,
+    kSub,
+    kMul,
+    kLt,
+    kGt,
+    kLe,
+    kGe,
+    kNumEq,
+    kInc,
+    kDec,
+    kCar,
+    kCdr,
+    kCons,
+    kEq,
+    kNot
+  };
   Op op;
   Symbol* symbol;
   Value original;

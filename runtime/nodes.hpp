@@ -81,8 +81,8 @@ struct Param {
   Node* init = nullptr;  // default for &optional/&key; nullptr means nil
   BindTarget supplied;   // supplied-p variable, when given
   bool has_supplied = false;
-  Value keyword;                     // for &key
-  std::unique_ptr<LambdaList> sub;   // a destructuring pattern in place of a variable
+  Value keyword;                    // for &key
+  std::unique_ptr<LambdaList> sub;  // a destructuring pattern in place of a variable
 };
 
 struct LambdaList {
@@ -109,7 +109,7 @@ struct CodeBody {
   std::vector<std::unique_ptr<Node>> nodes;  // every node of this lambda (not of inner ones)
   Node* body = nullptr;  // null while analysis is deferred: Code::constants[0] is the form
   LambdaList params;
-  bool simple = true;          // required parameters only, none boxed or special
+  bool simple = true;                    // required parameters only, none boxed or special
   std::vector<uint32_t> boxed_required;  // required parameter slots to box at entry
   uint32_t nrequired = 0;
   uint32_t nslots = 0;  // parameters and locals

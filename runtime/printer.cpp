@@ -183,7 +183,8 @@ class Printer {
     print(s->items[0]);
     Value names;
     if (s->items[0].is(Type::Symbol))
-      for (Value p = s->items[0].as<Symbol>()->plist; p.is_cons() && cdr(p).is_cons(); p = cdr(cdr(p)))
+      for (Value p = s->items[0].as<Symbol>()->plist; p.is_cons() && cdr(p).is_cons();
+           p = cdr(cdr(p)))
         if (symbol_name(car(p)) == "%struct-slots") names = car(cdr(p));
     for (size_t i = 1; i < s->items.size(); ++i) {
       out_ += ' ';

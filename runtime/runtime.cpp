@@ -297,6 +297,7 @@ Value Runtime::make_integer(Ctx& cx, int64_t n) {
 }
 
 void Runtime::reserve(Ctx& cx, size_t bytes) {
+  charge_step(cx, bytes / 16);  // bulk work counts against the step budget too
   heap_.set_cap(limits.heap_cap);
   if (heap_.over_cap(bytes) || (limits.heap_cap && bytes > limits.heap_cap))
     signal_error(cx, sym.heap_exhausted,

@@ -137,8 +137,8 @@ struct Arity {
 
 struct Limits {
   size_t max_depth = 250'000;  // Lisp call depth before a stack-exhaustion error
-  uint64_t step_budget = 0;      // function calls and loop iterations; 0 is unlimited
-  size_t heap_cap = 0;           // bytes of live heap; 0 is unlimited
+  uint64_t step_budget = 0;    // function calls and loop iterations; 0 is unlimited
+  size_t heap_cap = 0;         // bytes of live heap; 0 is unlimited
 };
 
 // Well-known symbols, interned once.
@@ -146,11 +146,10 @@ struct Symbols {
   Symbol *t, *quote, *function, *lambda, *quasiquote, *unquote, *unquote_splicing;
   Symbol *and_optional, *and_rest, *and_key, *and_body, *and_aux, *and_allow_other_keys;
   Symbol *standard_output, *error_output, *print_escape, *declare;
-  Symbol *error, *simple_error, *type_error, *program_error, *unbound_variable,
-      *undefined_function, *arithmetic_error, *division_by_zero, *control_error,
-      *stack_exhausted, *reader_error, *file_error, *step_budget_exhausted, *heap_exhausted,
-      *interrupted, *condition, *simple_condition, *warning, *serious_condition, *cell_error,
-      *end_of_file, *parse_error;
+  Symbol *error, *simple_error, *type_error, *program_error, *unbound_variable, *undefined_function,
+      *arithmetic_error, *division_by_zero, *control_error, *stack_exhausted, *reader_error,
+      *file_error, *step_budget_exhausted, *heap_exhausted, *interrupted, *condition,
+      *simple_condition, *warning, *serious_condition, *cell_error, *end_of_file, *parse_error;
 };
 
 class Runtime {
@@ -162,7 +161,7 @@ class Runtime {
 
   // --- symbols and globals
   Symbol* intern(std::string_view name);
-  Value keyword(std::string_view name);  // :name
+  Value keyword(std::string_view name);      // :name
   Value make_symbol(std::string_view name);  // uninterned
   const std::unordered_map<std::string, Symbol*>& symbol_table() const { return symbols_; }
   void define_global(std::string_view name, Value v);
@@ -183,7 +182,8 @@ class Runtime {
   Value make_integer(Ctx& cx, int64_t n);  // errors when n does not fit a fixnum
   Value list(std::initializer_list<Value> items);
   // Natives that are about to allocate `bytes` at once (make-array, make-string, make-list)
-  // call this first: with a heap cap it signals heap-exhausted rather than trying.
+  // call this first: it charges the work to the step budget, and with a heap cap it signals
+  // heap-exhausted rather than trying.
   void reserve(Ctx& cx, size_t bytes);
 
   // --- garbage collection
@@ -229,7 +229,8 @@ class Runtime {
   Symbols sym{};
   uint64_t gensym_counter = 0;
   std::shared_ptr<void> main_stack_state;
-  void* host = nullptr;  // the embedding Interpreter, if any  // fiber.cpp: the large stack evaluation runs on
+  void* host = nullptr;  // the embedding Interpreter, if any  // fiber.cpp: the large stack
+                         // evaluation runs on
 
  private:
   void mark_roots(Marker& m);
@@ -280,9 +281,10 @@ inline bool is_function(Value v) { return v.is(Type::Closure) || v.is(Type::Nati
 
 // Counts one step of native work (per element of a long list walk) against the step budget,
 // and notices Ctrl-C; unlike a safe point it never collects garbage.
-inline void charge_step(Ctx& cx) {
+inline void charge_step(Ctx& cx, uint64_t steps = 1) {
   Runtime& rt = cx.rt;
-  if (++rt.steps_taken >= rt.next_poll) charge_step_slow(cx);
+  rt.steps_taken += steps;
+  if (rt.steps_taken >= rt.next_poll) charge_step_slow(cx);
 }
 
 // Cheap structural helpers used all over the natives.

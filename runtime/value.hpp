@@ -45,7 +45,9 @@ class Value {
  public:
   constexpr Value() = default;  // nil
   static constexpr Value nil() { return Value(); }
-  static constexpr Value fixnum(int64_t n) { return from_bits((static_cast<uint64_t>(n) << 1) | 1); }
+  static constexpr Value fixnum(int64_t n) {
+    return from_bits((static_cast<uint64_t>(n) << 1) | 1);
+  }
   static constexpr Value character(uint32_t code) {
     return from_bits((static_cast<uint64_t>(code) << 3) | 2);
   }
@@ -125,7 +127,7 @@ struct Float : Object {
 
 struct Vector : Object {
   static constexpr uint8_t kStructure = 0x80;  // a defstruct instance: items[0] names its type
-  std::vector<Value> items;  // size() is the fill pointer
+  std::vector<Value> items;                    // size() is the fill pointer
   bool is_structure() const { return flags & kStructure; }
 };
 
@@ -153,9 +155,9 @@ struct HashTable : Object {
 struct CodeBody;  // the analysed node tree of one lambda (eval.hpp)
 
 struct Code : Object {
-  CodeBody* body = nullptr;     // owned; freed when the Code object is swept
+  CodeBody* body = nullptr;      // owned; freed when the Code object is swept
   std::vector<Value> constants;  // every Value the node tree refers to, so the GC sees them
-  Value name;                   // the function's name, for backtraces
+  Value name;                    // the function's name, for backtraces
 };
 
 struct Closure : Object {
@@ -170,7 +172,7 @@ using NativeFn = Value (*)(Ctx& cx, const Value* args, int nargs);
 
 struct Native : Object {
   NativeFn fn;
-  void* data = nullptr;               // host state for std::function natives
+  void* data = nullptr;                // host state for std::function natives
   void (*free_data)(void*) = nullptr;  // runs when the Native is swept
   Value name;
   int16_t min_args = 0;
@@ -183,9 +185,9 @@ struct Box : Object {
 };
 
 struct Condition : Object {
-  Value kind;     // its condition-type symbol, e.g. simple-error
-  Value message;  // a String
-  Value slots;    // plist of (:initarg value ...)
+  Value kind;       // its condition-type symbol, e.g. simple-error
+  Value message;    // a String
+  Value slots;      // plist of (:initarg value ...)
   Value backtrace;  // list of strings, innermost first, captured when signalled
   SourcePos pos;    // where it was signalled, when known
 };

@@ -8,8 +8,7 @@ namespace arplan {
 namespace {
 
 Vector* as_structure(Ctx& cx, Value x, Value type) {
-  if (!x.is(Type::Vector) || !x.as<Vector>()->is_structure() ||
-      !(x.as<Vector>()->items[0] == type))
+  if (!x.is(Type::Vector) || !x.as<Vector>()->is_structure() || !(x.as<Vector>()->items[0] == type))
     type_error(cx, x, "a structure of type " + std::string(symbol_name(type)));
   return x.as<Vector>();
 }
@@ -32,8 +31,8 @@ Value make_struct(Ctx& cx, const Value* args, int nargs) {
 // (%struct-typep x 'name)
 Value struct_typep(Ctx& cx, const Value* args, int) {
   Value x = args[0];
-  bool yes = x.is(Type::Vector) && x.as<Vector>()->is_structure() &&
-             x.as<Vector>()->items[0] == args[1];
+  bool yes =
+      x.is(Type::Vector) && x.as<Vector>()->is_structure() && x.as<Vector>()->items[0] == args[1];
   return yes ? Value::object(cx.rt.sym.t) : Value::nil();
 }
 

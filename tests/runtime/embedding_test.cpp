@@ -1,10 +1,10 @@
 // The embedding API: evaluation, natives with state, calls into Lisp, conversions, and errors
 // that carry the Lisp message, position and backtrace.
-#include "runtime/interpreter.hpp"
-
 #include <gtest/gtest.h>
 
 #include <sstream>
+
+#include "runtime/interpreter.hpp"
 
 namespace arplan {
 namespace {
@@ -67,7 +67,9 @@ TEST(Embedding, ErrorsCarryPositionMessageAndBacktrace) {
     FAIL() << "expected an error";
   } catch (const Error& e) {
     EXPECT_EQ(e.condition_type(), "type-error");
-    EXPECT_EQ(std::string(e.what()).rfind("plan.rpl:1:18: error: type error: expected a list, got 5", 0), 0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind("plan.rpl:1:18: error: type error: expected a list, got 5", 0),
+        0u)
         << e.what();
     ASSERT_GE(e.backtrace().size(), 3u);
     EXPECT_EQ(e.backtrace()[0], "car (plan.rpl:1:18)");
@@ -89,7 +91,8 @@ TEST(Embedding, UnboundVariableAndUndefinedFunctionAreNamed) {
     lisp.eval("(frobnicate 1)", "f.rpl");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("f.rpl:1:1: error: undefined function: frobnicate", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind("f.rpl:1:1: error: undefined function: frobnicate", 0),
+              0u)
         << e.what();
   }
 }

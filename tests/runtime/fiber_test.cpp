@@ -48,8 +48,7 @@ TEST_F(FiberTest, TwoFibersInterleaveAndSeeTheirOwnSpecialBindings) {
       if (more_b) more_b = b.resume();
     }
   });
-  EXPECT_EQ(eval_to_string("(reverse *log*)"),
-            "((0 :a) (0 :b) (1 :a) (1 :b) (2 :a) (2 :b))");
+  EXPECT_EQ(eval_to_string("(reverse *log*)"), "((0 :a) (0 :b) (1 :a) (1 :b) (2 :a) (2 :b))");
   EXPECT_EQ(results, (std::vector<std::string>{":a", ":b"}));
   EXPECT_EQ(eval_to_string("*who*"), ":nobody");  // the global value was never touched
 }
@@ -105,13 +104,16 @@ TEST_F(FiberTest, DeepRecursionInAFiberIsALispError) {
   lisp.eval("(defun down (n) (if (= n 0) 0 (+ 1 (down (- n 1)))))");
   std::string outcome;
   run_on_main_stack(rt, [&] {
-    Fiber f(rt, [&](Ctx& cx) {
-      try {
-        eval_source(cx, "(down 100000000)", "fiber");
-      } catch (LispThrow& e) {
-        outcome = condition_message(cx, e.condition.get());
-      }
-    }, FiberStackSize{size_t{64} << 20, size_t{1} << 20});
+    Fiber f(
+        rt,
+        [&](Ctx& cx) {
+          try {
+            eval_source(cx, "(down 100000000)", "fiber");
+          } catch (LispThrow& e) {
+            outcome = condition_message(cx, e.condition.get());
+          }
+        },
+        FiberStackSize{size_t{64} << 20, size_t{1} << 20});
     f.resume();
   });
   EXPECT_NE(outcome.find("stack exhausted"), std::string::npos) << outcome;
@@ -122,9 +124,10 @@ TEST_F(FiberTest, TenThousandFibersAreCheap) {
   run_on_main_stack(rt, [&] {
     std::vector<std::unique_ptr<Fiber>> fibers;
     for (int i = 0; i < 10000; ++i)
-      fibers.push_back(std::make_unique<Fiber>(rt, [](Ctx& cx) {
-        eval_source(cx, "(progn (yield) (setq *count* (+ *count* 1)))", "fiber");
-      }, FiberStackSize{size_t{1} << 20, size_t{1} << 14}));
+      fibers.push_back(std::make_unique<Fiber>(
+          rt,
+          [](Ctx& cx) { eval_source(cx, "(progn (yield) (setq *count* (+ *count* 1)))", "fiber"); },
+          FiberStackSize{size_t{1} << 20, size_t{1} << 14}));
     for (auto& f : fibers) f->resume();
     for (auto& f : fibers) f->resume();
   });

@@ -53,8 +53,9 @@ TEST(Limits, HeapCapStopsRunawayAllocation) {
   Interpreter::Options options;
   options.limits.heap_cap = size_t{32} << 20;
   Interpreter lisp(options);
-  EXPECT_EQ(error_of(lisp, "(let ((l nil)) (loop (push (list 1 2 3) l)))").rfind("heap-exhausted", 0),
-            0u);
+  EXPECT_EQ(
+      error_of(lisp, "(let ((l nil)) (loop (push (list 1 2 3) l)))").rfind("heap-exhausted", 0),
+      0u);
 }
 
 TEST(Limits, InterruptEndsTheEvaluation) {
