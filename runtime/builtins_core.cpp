@@ -114,7 +114,10 @@ Value native_values_list(Ctx& cx, const Value* args, int) {
 }
 
 // (throw tag form) is a macro over this, passing the list of form's values.
-Value native_throw(Ctx&, const Value* args, int) { throw NonLocalExit{false, args[0], args[1]}; }
+Value native_throw(Ctx& cx, const Value* args, int) {
+  prepare_deep_unwind(cx);
+  throw NonLocalExit{false, args[0], args[1]};
+}
 
 // signal: unwinds to a handler-case that handles the condition, or returns nil.
 Value native_signal(Ctx& cx, const Value* args, int nargs);

@@ -6,6 +6,10 @@
 
 #include "runtime/printer.hpp"
 
+#if defined(ARPLAN_ASAN)
+#include <sanitizer/asan_interface.h>
+#endif
+
 namespace arplan {
 
 namespace {
@@ -64,7 +68,22 @@ Value make_condition(Ctx& cx, Value type, std::string message, Value slots) {
   return cv;
 }
 
-void throw_condition(Ctx& cx, Value condition) { throw LispThrow{Handle(cx.rt, condition)}; }
+void prepare_deep_unwind_slow(Ctx& cx) {
+#if defined(ARPLAN_ASAN)
+  char probe;
+  auto sp = reinterpret_cast<uintptr_t>(&probe);
+  if (cx.c_stack_top > sp && cx.c_stack_top - sp > (size_t{48} << 20))
+    __asan_unpoison_memory_region(&probe, cx.c_stack_top - sp);
+#else
+  (void)cx;
+#endif
+}
+
+void throw_condition(Ctx& cx, Value condition) {
+  Handle rooted(cx.rt, condition);
+  prepare_deep_unwind(cx);
+  throw LispThrow{std::move(rooted)};
+}
 
 void signal_error(Ctx& cx, Symbol* type, std::string message) {
   throw_condition(cx, make_condition(cx, Value::object(type), std::move(message)));

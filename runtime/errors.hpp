@@ -41,6 +41,18 @@ struct ContextState {
   size_t handlers;
 };
 
+// Under ASan, call before throwing: the sanitizer will not clean the redzones of the frames an
+// exception unwinds when more than 64 MiB of stack is in use (deep recursion on our large
+// stacks), so this does it instead. Nothing in other builds.
+void prepare_deep_unwind_slow(Ctx& cx);
+inline void prepare_deep_unwind(Ctx& cx) {
+#if defined(ARPLAN_ASAN)
+  prepare_deep_unwind_slow(cx);
+#else
+  (void)cx;
+#endif
+}
+
 // Makes a condition object of `type` with a message, capturing the current backtrace.
 Value make_condition(Ctx& cx, Value type, std::string message, Value slots = Value::nil());
 [[noreturn]] void throw_condition(Ctx& cx, Value condition);

@@ -136,6 +136,7 @@ Value BlockNode::eval(Ctx& cx, Value* fp) const {
 Value ReturnFromNode::eval(Ctx& cx, Value* fp) const {
   Value token = this->token.load(fp);
   Value v = value->eval(cx, fp);
+  prepare_deep_unwind(cx);
   throw NonLocalExit{true, token, v};
 }
 

@@ -82,6 +82,7 @@ struct Fiber::State {
   ctx::fiber caller;  // whoever resumed it, while it runs
   bool started = false;
   bool done = false;
+  bool unwinding = false;
   std::exception_ptr error;
   const void* stack_bottom = nullptr;
   size_t stack_size = 0;
@@ -98,12 +99,15 @@ Fiber::Fiber(Runtime& rt, Body body, FiberStackSize size)
     st->sanitizer.finish(&st->caller_bottom, &st->caller_size);
     st->caller = std::move(caller);
     char probe;
+    st->cx.c_stack_top = reinterpret_cast<uintptr_t>(st->stack.usable + st->stack.bytes);
     st->cx.c_stack_low =
         reinterpret_cast<uintptr_t>(&probe) - (st->stack.bytes - kStackMargin - (64 << 10));
     try {
       st->body(st->cx);
     } catch (const ctx::detail::forced_unwind&) {
       throw;
+    } catch (const Unwind&) {
+      // Destroyed while suspended: its cleanups have run.
     } catch (...) {
       st->error = std::current_exception();
     }
@@ -113,7 +117,18 @@ Fiber::Fiber(Runtime& rt, Body body, FiberStackSize size)
   });
 }
 
-Fiber::~Fiber() = default;
+// A suspended fiber is resumed once more with an Unwind thrown out of its yield, so its
+// unwind-protect cleanups run on its own stack, with the stack switches annotated as usual.
+Fiber::~Fiber() {
+  State* st = state_.get();
+  if (!st->started || st->done) return;
+  st->unwinding = true;
+  try {
+    resume();
+  } catch (...) {
+    // A cleanup that fails while unwinding has nowhere to report to.
+  }
+}
 
 bool Fiber::resume() {
   State* st = state_.get();
@@ -142,6 +157,10 @@ void Fiber::yield(Ctx& cx) {
   st->sanitizer.start(st->caller_bottom, st->caller_size);
   st->caller = std::move(st->caller).resume();
   st->sanitizer.finish(&st->caller_bottom, &st->caller_size);
+  if (st->unwinding) {
+    prepare_deep_unwind(cx);
+    throw Unwind{};
+  }
 }
 
 // The main stack: one long-lived fiber per runtime that runs jobs handed to it.
@@ -192,6 +211,7 @@ MainStack& main_stack_of(Runtime& rt) {
     ms->sanitizer.finish(&ms->caller_bottom, &ms->caller_size);
     ms->caller = std::move(caller);
     char probe;
+    main_cx->c_stack_top = reinterpret_cast<uintptr_t>(ms->stack.usable + MainStack::kBytes);
     main_cx->c_stack_low =
         reinterpret_cast<uintptr_t>(&probe) - (MainStack::kBytes - kStackMargin - (64 << 10));
     for (;;) {

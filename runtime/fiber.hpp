@@ -19,6 +19,10 @@ struct FiberStackSize {
 
 class Fiber {
  public:
+  // Thrown out of yield into a fiber that is being destroyed; it is not a Lisp condition, so
+  // handler-case lets it pass, and unwind-protect runs its cleanups.
+  struct Unwind {};
+
   using Body = std::function<void(Ctx&)>;
   Fiber(Runtime& rt, Body body, FiberStackSize size = {});
   ~Fiber();  // unwinds a suspended fiber's stack (running its unwind-protect cleanups)

@@ -82,6 +82,7 @@ struct Ctx {
   int mv_count = 1;
   const Native* calling = nullptr;  // the native being called, for std::function natives
   uintptr_t c_stack_low = 0;        // lowest usable C stack address (plus a safety margin)
+  uintptr_t c_stack_top = 0;        // highest address of that stack, when known
   Ctx* prev_live = nullptr;         // the runtime's list of live contexts, for GC roots
   Ctx* next_live = nullptr;
   void* user = nullptr;   // owned by higher layers (the plan layer keeps its task here)
