@@ -7,6 +7,7 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <boost/context/fiber.hpp>
 
 #include "runtime/errors.hpp"
@@ -31,6 +32,13 @@ constexpr size_t kStackMargin = size_t{4} << 20;  // sanitizer frames are much l
 #else
 constexpr size_t kStackMargin = size_t{512} << 10;
 #endif
+
+// How far below the fiber's entry Lisp may recurse: the stack less a margin for building the
+// stack-exhaustion error (a quarter of a small stack at most) and what lies above the entry.
+size_t usable_depth(size_t stack_bytes) {
+  size_t margin = std::min(kStackMargin, stack_bytes / 4);
+  return stack_bytes - margin - std::min<size_t>(64 << 10, stack_bytes / 8);
+}
 
 // A Boost.Context stack allocator: reserve, guard, commit on touch.
 struct ReservedStack {
@@ -100,8 +108,7 @@ Fiber::Fiber(Runtime& rt, Body body, FiberStackSize size)
     st->caller = std::move(caller);
     char probe;
     st->cx.c_stack_top = reinterpret_cast<uintptr_t>(st->stack.usable + st->stack.bytes);
-    st->cx.c_stack_low =
-        reinterpret_cast<uintptr_t>(&probe) - (st->stack.bytes - kStackMargin - (64 << 10));
+    st->cx.c_stack_low = reinterpret_cast<uintptr_t>(&probe) - usable_depth(st->stack.bytes);
     try {
       st->body(st->cx);
     } catch (const ctx::detail::forced_unwind&) {
@@ -212,8 +219,7 @@ MainStack& main_stack_of(Runtime& rt) {
     ms->caller = std::move(caller);
     char probe;
     main_cx->c_stack_top = reinterpret_cast<uintptr_t>(ms->stack.usable + MainStack::kBytes);
-    main_cx->c_stack_low =
-        reinterpret_cast<uintptr_t>(&probe) - (MainStack::kBytes - kStackMargin - (64 << 10));
+    main_cx->c_stack_low = reinterpret_cast<uintptr_t>(&probe) - usable_depth(MainStack::kBytes);
     for (;;) {
       try {
         (*ms->job)();
