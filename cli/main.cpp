@@ -1,7 +1,9 @@
 // The rpl program: run a plan file, evaluate an expression, or start the REPL.
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -91,7 +93,20 @@ int run(int argc, char** argv) {
     arplan::Interpreter lisp(options);
     arplan::install_prolog(lisp.runtime());
     if (!file.empty()) {
-      lisp.load_file(file);
+      if (options.sandboxed) {
+        // The sandbox keeps Lisp code away from files; the file named on the command line is
+        // read here, by the host.
+        std::ifstream in(file, std::ios::binary);
+        if (!in) {
+          std::cerr << "rpl: cannot open " << file << "\n";
+          return 1;
+        }
+        std::stringstream text;
+        text << in.rdbuf();
+        lisp.eval(text.str(), file);
+      } else {
+        lisp.load_file(file);
+      }
       std::cout.flush();
       return 0;
     }
