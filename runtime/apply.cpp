@@ -14,15 +14,6 @@ namespace {
 
 constexpr size_t kFrameSlack = 512;  // value-stack room a function body may use for temporaries
 
-std::string function_name(Ctx& cx, Value f) {
-  if (f.is(Type::Closure)) {
-    Value n = f.as<Closure>()->code->name;
-    return n.is_nil() ? "(lambda)" : print_to_string(cx, n, false);
-  }
-  if (f.is(Type::Native)) return print_to_string(cx, f.as<Native>()->name, false);
-  return print_to_string(cx, f, true);
-}
-
 [[noreturn]] void arity_error(Ctx& cx, Value f, int nargs, const std::string& expected,
                               const SourcePos* site) {
   signal_error_at(cx, site ? *site : SourcePos{}, cx.rt.sym.program_error,

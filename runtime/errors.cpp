@@ -12,8 +12,7 @@
 
 namespace arplan {
 
-namespace {
-std::string frame_name(Ctx& cx, Value fn) {
+std::string function_name(Ctx& cx, Value fn) {
   if (fn.is(Type::Closure)) {
     Value name = fn.as<Closure>()->code->name;
     return name.is_nil() ? "(lambda)" : print_to_string(cx, name, false);
@@ -21,7 +20,6 @@ std::string frame_name(Ctx& cx, Value fn) {
   if (fn.is(Type::Native)) return print_to_string(cx, fn.as<Native>()->name, false);
   return print_to_string(cx, fn, true);
 }
-}  // namespace
 
 // Consecutive identical frames (a deep recursion) collapse into one line with a count.
 Value capture_backtrace(Ctx& cx) {
@@ -36,7 +34,7 @@ Value capture_backtrace(Ctx& cx) {
     while (i + repeat < n && cx.frames[n - 1 - i - repeat].fn == f.fn &&
            cx.frames[n - 1 - i - repeat].call_site == f.call_site)
       ++repeat;
-    std::string line = frame_name(cx, f.fn);
+    std::string line = function_name(cx, f.fn);
     if (f.call_site && f.call_site->known()) line += " (" + to_string(*f.call_site) + ")";
     if (repeat > 1) line += " [" + std::to_string(repeat) + " times]";
     lines.push_back(std::move(line));

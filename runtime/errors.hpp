@@ -65,6 +65,9 @@ std::string format_error_report(Ctx& cx, Value condition);
 // Whether an active handler-case on cx would handle the condition.
 bool has_handler(Ctx& cx, Value condition);
 
+// How a function is named in messages and backtraces: its name, or (lambda).
+std::string function_name(Ctx& cx, Value fn);
+
 // The backtrace of cx's current frames, innermost first, one line per frame.
 Value capture_backtrace(Ctx& cx);
 

@@ -101,20 +101,27 @@ struct LambdaNode : Node {
   Value eval(Ctx& cx, Value* fp) const override { return make_closure(cx, fp, code); }
 };
 
+// Pushes f (before any argument runs, so it is rooted) and the evaluated arguments as a frame
+// base, and calls.
+inline Value call_with(Ctx& cx, Value* fp, Value f, const std::vector<Node*>& args,
+                       const SourcePos* site) {
+  Value* base = cx.sp;
+  if (base + args.size() + 1 >= cx.stack_limit) cx.stack_overflow();
+  *cx.sp++ = f;
+  for (Node* a : args) {
+    Value v = a->eval(cx, fp);
+    *cx.sp++ = v;
+  }
+  Value r = apply_function(cx, base, static_cast<int>(args.size()), site);
+  cx.sp = base;
+  return r;
+}
+
 struct CallNode : Node {
   Node* function;
   std::vector<Node*> args;
   Value eval(Ctx& cx, Value* fp) const override {
-    Value* base = cx.sp;
-    if (base + args.size() + 1 >= cx.stack_limit) cx.stack_overflow();
-    *cx.sp++ = function->eval(cx, fp);
-    for (Node* a : args) {
-      Value v = a->eval(cx, fp);
-      *cx.sp++ = v;
-    }
-    Value r = apply_function(cx, base, static_cast<int>(args.size()), &pos);
-    cx.sp = base;
-    return r;
+    return call_with(cx, fp, function->eval(cx, fp), args, &pos);
   }
 };
 
@@ -127,16 +134,7 @@ struct GlobalCallNode : Node {
       f = cx.symbol_value(symbol);
       if (!is_function(f)) undefined_function(cx, symbol, pos);
     }
-    Value* base = cx.sp;
-    if (base + args.size() + 1 >= cx.stack_limit) cx.stack_overflow();
-    *cx.sp++ = f;
-    for (Node* a : args) {
-      Value v = a->eval(cx, fp);
-      *cx.sp++ = v;
-    }
-    Value r = apply_function(cx, base, static_cast<int>(args.size()), &pos);
-    cx.sp = base;
-    return r;
+    return call_with(cx, fp, f, args, &pos);
   }
 };
 
