@@ -50,6 +50,13 @@ Node* Analyzer::constant(Value v) {
   return n;
 }
 
+Node* Analyzer::variable_ref(const VarAccess& access) {
+  auto* n = make<VarRefNode>();
+  n->access = access;
+  accesses_.push_back(&n->access);
+  return n;
+}
+
 void Analyzer::syntax_error(const std::string& message, Value form) {
   std::string shown = print_to_string(cx_, form, true);
   if (shown.size() > 120) shown = shown.substr(0, 120) + "...";
@@ -98,12 +105,7 @@ Node* Analyzer::analyze_symbol(Value form) {
   auto* s = form.as<Symbol>();
   if (s->is_keyword() || s == rt_.sym.t) return constant(form);
   VarAccess access;
-  if (lookup(form, &access)) {
-    auto* n = make<VarRefNode>();
-    n->access = access;
-    accesses_.push_back(&n->access);
-    return n;
-  }
+  if (lookup(form, &access)) return variable_ref(access);
   if (s->is_constant() && !s->value.is_unbound()) return constant(s->value);
   auto* n = make<GlobalRefNode>();
   n->symbol = s;

@@ -110,6 +110,7 @@ class Analyzer {
     return raw;
   }
   Node* constant(Value v);
+  Node* variable_ref(const VarAccess& access);  // a VarRefNode, registered for resolution
   void keep(Value v);  // roots v for the analysis and for the Code being built
   [[noreturn]] void syntax_error(const std::string& message, Value form);
   Value expand_quasiquote(Value form, int depth);

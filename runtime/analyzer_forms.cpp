@@ -136,12 +136,7 @@ Node* Analyzer::analyze_function(Value name) {
     return analyze_lambda(Value::nil(), car(cdr(name)), cdr(cdr(name)), false);
   if (!name.is(Type::Symbol)) syntax_error("function: expected a symbol or a lambda", name);
   VarAccess access;
-  if (lookup(name, &access)) {
-    auto* node = make<VarRefNode>();
-    node->access = access;
-    accesses_.push_back(&node->access);
-    return node;
-  }
+  if (lookup(name, &access)) return variable_ref(access);
   auto* node = make<FunctionRefNode>();
   node->symbol = name.as<Symbol>();
   return node;
@@ -249,9 +244,7 @@ Node* Analyzer::analyze_lambda(Value name, Value lambda_list, Value body, bool m
     auto* bind = make<DestructuringBindNode>();
     VarAccess access;
     lookup(form_var, &access);
-    auto* whole_ref = make<VarRefNode>();
-    whole_ref->access = access;
-    accesses_.push_back(&whole_ref->access);
+    Node* whole_ref = variable_ref(access);
     bind->whole = whole_ref;
     auto* rest = make<GlobalCallNode>();
     rest->symbol = rt_.intern("cdr");

@@ -99,17 +99,20 @@ Interpreter::Interpreter(Options options) : rt_(std::make_unique<Runtime>(option
 
 Interpreter::~Interpreter() = default;
 
-Handle Interpreter::eval(std::string_view code, std::string_view source_name) {
+// Each evaluation a host starts gets the whole step budget and a clear interrupt flag.
+void Interpreter::begin_evaluation() {
   rt_->steps_taken = 0;
   rt_->next_poll = 1024;
   rt_->interrupt_requested.store(false);
+}
+
+Handle Interpreter::eval(std::string_view code, std::string_view source_name) {
+  begin_evaluation();
   return Handle(*rt_, guarded(*rt_, [&](Ctx& cx) { return eval_source(cx, code, source_name); }));
 }
 
 Handle Interpreter::load_file(const std::string& path) {
-  rt_->steps_taken = 0;
-  rt_->next_poll = 1024;
-  rt_->interrupt_requested.store(false);
+  begin_evaluation();
   return Handle(*rt_, guarded(*rt_, [&](Ctx& cx) { return arplan::load_file(cx, path); }));
 }
 

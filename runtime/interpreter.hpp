@@ -86,6 +86,7 @@ class Interpreter {
   Runtime& runtime() { return *rt_; }
 
  private:
+  void begin_evaluation();
   std::unique_ptr<Runtime> rt_;
   std::vector<std::unique_ptr<HostFunction>> host_functions_;
   std::vector<std::unique_ptr<std::string>> docs_;
