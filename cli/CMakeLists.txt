@@ -1,7 +1,13 @@
 # Layer 7: the rpl program.
-add_executable(rpl main.cpp repl.cpp)
-target_link_libraries(rpl PRIVATE arplan_interpreter arplan_prolog)
+add_executable(rpl main.cpp repl.cpp sim_loader.cpp)
+# The simulator module resolves the runtime's symbols against rpl itself (sim/sim_module.hpp).
+set_target_properties(rpl PROPERTIES ENABLE_EXPORTS ON)
+target_link_libraries(rpl PRIVATE arplan_interpreter arplan_prolog arplan_plans)
 find_path(EDITLINE_INCLUDE editline/readline.h REQUIRED)
 find_library(EDITLINE_LIBRARY edit REQUIRED)
 target_include_directories(rpl PRIVATE ${EDITLINE_INCLUDE})
 target_link_libraries(rpl PRIVATE ${EDITLINE_LIBRARY})
+target_link_libraries(rpl PRIVATE ${CMAKE_DL_LIBS})
+if(ARPLAN_BUILD_SIM)
+  add_dependencies(rpl arplan_sim_module)
+endif()

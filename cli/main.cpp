@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "cli/repl.hpp"
+#include "cli/sim_loader.hpp"
+#include "plans/plans.hpp"
 #include "reasoning/prolog/prolog.hpp"
 #include "runtime/interpreter.hpp"
 
@@ -15,10 +17,12 @@ namespace {
 
 constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
        rpl [options] -e EXPR
+       rpl sim scenario|sweep|render ...
 
   FILE.rpl            load and run a file of Lisp forms
   -e EXPR             evaluate EXPR and print its value
   (no file, no -e)    start the interactive REPL
+  sim ...             the simulator on its own (rpl sim --help)
 
 options:
   --max-steps N       stop with an error after N function calls and loop iterations
@@ -51,7 +55,18 @@ bool parse_count(const char* text, uint64_t* out) {
   std::_Exit(status);
 }
 
+int run_sim(int argc, char** argv) {
+  std::string error;
+  const arplan::sim::SimModule* sim = arplan::cli::load_sim_module(error);
+  if (!sim) {
+    std::cerr << "rpl: " << error << "\n";
+    return 1;
+  }
+  return sim->run_command(std::vector<std::string>(argv + 2, argv + argc), std::cout, std::cerr);
+}
+
 int run(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "sim") == 0) return run_sim(argc, argv);
   arplan::Interpreter::Options options;
   std::vector<std::string> expressions;
   std::string file;
@@ -92,6 +107,7 @@ int run(int argc, char** argv) {
   try {
     arplan::Interpreter lisp(options);
     arplan::install_prolog(lisp.runtime());
+    arplan::install_plans(lisp.runtime());
     if (!file.empty()) {
       if (options.sandboxed) {
         // The sandbox keeps Lisp code away from files; the file named on the command line is

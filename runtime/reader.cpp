@@ -417,6 +417,8 @@ std::optional<Value> Reader::read() {
         if (f.dot == Frame::WantTail) fail(line, col, "expected a form after '.', got ')'");
         advance();
         datum = finish_list(f);
+        line = f.line;  // a list's position is its opener's
+        col = f.col;
         stack_.pop_back();
         break;
       }
@@ -476,6 +478,8 @@ std::optional<Value> Reader::read() {
         Value outer = make_cons(Value::object(f.wrapper), f.line, f.col);
         outer.as<Cons>()->cdr = inner;
         datum = outer;
+        line = f.line;
+        col = f.col;
         stack_.pop_back();
         continue;
       }
@@ -488,7 +492,10 @@ std::optional<Value> Reader::read() {
         items_.push_back(datum);  // vector elements need no conses, and so no positions
         f.count++;
       } else {
-        Value cell = make_cons(datum, f.line, f.col);
+        // The first cell carries the list's position; each later one its element's, so that
+        // hosts reading data (world files) can name where a faulty atom is.
+        Value cell = f.head.is_nil() ? make_cons(datum, f.line, f.col)
+                                     : make_cons(datum, line, col);
         if (f.head.is_nil())
           f.head = cell;
         else

@@ -22,12 +22,12 @@ target_link_libraries(arplan_sim_simbody PRIVATE ${Simbody_LIBRARIES} Eigen3::Ei
 # sanitizers) GCC 12 reports that as out of bounds inside Simbody's own headers.
 target_compile_options(arplan_sim_simbody PRIVATE -Wno-array-bounds)
 
-add_library(arplan_sim
-  $<TARGET_OBJECTS:arplan_sim_simbody>
+# The layer's objects, built once and linked two ways: into the static arplan_sim for tests,
+# benchmarks and C++ hosts, and into the module `rpl` loads on demand (see sim_module.hpp).
+add_library(arplan_sim_objects OBJECT
   arm_chain.cpp
   bitmap_font.cpp
   collision_scene.cpp
-  datum_bridge_reader.cpp
   manipulation.cpp
   nav_grid.cpp
   map_render.cpp
@@ -39,18 +39,27 @@ add_library(arplan_sim
   sim_world.cpp
   sweep.cpp
   world_file.cpp
+  world_reader.cpp
   world_spec.cpp
 )
+set_target_properties(arplan_sim_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(arplan_sim_objects PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(arplan_sim_objects
+  PUBLIC Eigen3::Eigen
+  PRIVATE fcl ccd PNG::PNG nlohmann_json::nlohmann_json)
+set(SIM_OBJECTS $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>)
+set(SIM_SYSTEM_LIBRARIES ${Simbody_LIBRARIES} fcl ccd PNG::PNG Threads::Threads)
+
+add_library(arplan_sim STATIC ${SIM_OBJECTS})
 target_include_directories(arplan_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(arplan_sim
-  PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE ${Simbody_LIBRARIES} fcl ccd PNG::PNG nlohmann_json::nlohmann_json)
+target_link_libraries(arplan_sim PUBLIC arplan_runtime Eigen3::Eigen Threads::Threads
+                      PRIVATE ${SIM_SYSTEM_LIBRARIES})
 
-add_executable(arplan-sim arplan_sim_main.cpp)
-target_link_libraries(arplan-sim PRIVATE arplan_sim)
-
-# Under ARPLAN_SIM_ONLY the top level configures nothing but sim/ and tests/sim/, so the sim
-# benchmark is added from here; a full build adds it through bench/.
-if(ARPLAN_SIM_ONLY AND EXISTS ${PROJECT_SOURCE_DIR}/bench/sim/CMakeLists.txt)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/bench/sim ${CMAKE_BINARY_DIR}/bench/sim)
-endif()
+# Loaded by `rpl` with dlopen the first time a command needs the simulator, so that Simbody's,
+# FCL's and LAPACK's shared libraries cost nothing to the rest of rpl's start-up. The runtime
+# is not linked in: its symbols resolve against the rpl executable, which exports them.
+add_library(arplan_sim_module MODULE sim_module.cpp ${SIM_OBJECTS})
+target_include_directories(arplan_sim_module PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(arplan_sim_module PRIVATE Eigen3::Eigen ${SIM_SYSTEM_LIBRARIES})
+set_target_properties(arplan_sim_module PROPERTIES
+  PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/arplan)

@@ -1,7 +1,7 @@
 // The narrow interface between a reader of s-expressions and the world-file converter: a parsed
-// datum tree with source positions. Any reader can feed it (the runtime's Lisp reader through a
-// small adapter, or the temporary bridge in datum_bridge_reader.hpp), so the converter does not
-// depend on the runtime's value representation.
+// datum tree with source positions. The runtime's Lisp reader feeds it through world_reader.hpp,
+// and tests can build trees by hand, so the converter does not depend on the runtime's value
+// representation.
 #pragma once
 
 #include <string>

@@ -24,11 +24,11 @@ namespace arplan::sim {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: sim scenario --world W --robot X,Y[,THETA] --cup X,Y [--estimate X,Y]\n"
-    "                    [--arm left|right] [--seed N] [--cup-name NAME]\n"
-    "       sim sweep --world W --cup X,Y --arm left|right --png FILE [--csv FILE]\n"
-    "                 [--seed N] [--threads N] [--extent M] [--cup-name NAME]\n"
-    "       sim render --world W --png FILE [--path X,Y[,THETA]]\n";
+    "usage: rpl sim scenario --world W --robot X,Y[,THETA] --cup X,Y [--estimate X,Y]\n"
+    "                        [--arm left|right] [--seed N] [--cup-name NAME]\n"
+    "       rpl sim sweep --world W --cup X,Y --arm left|right --png FILE [--csv FILE]\n"
+    "                     [--seed N] [--threads N] [--extent M] [--cup-name NAME]\n"
+    "       rpl sim render --world W --png FILE [--path X,Y[,THETA]]\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -1,5 +1,4 @@
-// The `rpl sim ...` front end as a function, so cli/ can dispatch to it and the standalone
-// `arplan-sim` program can run it before cli/ exists:
+// The `rpl sim ...` front end as a function, which rpl reaches through the simulator module:
 //   scenario --world W --robot X,Y[,THETA] --cup X,Y [--estimate X,Y] [--arm left|right]
 //            [--seed N] [--cup-name NAME]                       one episode, JSON on `out`
 //   sweep    --world W --cup X,Y --arm left|right --png FILE [--csv FILE] [--seed N]

@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include "sim/datum_bridge_reader.hpp"
+#include "sim/world_reader.hpp"
 
 namespace arplan::sim {
 
@@ -221,13 +221,7 @@ WorldSpec load_world_file(const std::string& path) {
   if (!in) throw WorldFileError(path, 0, 0, "cannot open the world file");
   std::stringstream text;
   text << in.rdbuf();
-  std::vector<Datum> forms;
-  try {
-    forms = bridge_read_datums(text.str());
-  } catch (const DatumSyntaxError& e) {
-    throw WorldFileError(path, e.line, e.col, e.what());
-  }
-  return world_from_datums(forms, path);
+  return world_from_datums(read_datums(text.str(), path), path);
 }
 
 }  // namespace arplan::sim

@@ -19,3 +19,10 @@ set_tests_properties(cli.sandbox_keeps_lisp_from_files PROPERTIES
 
 add_test(NAME cli.step_budget_flag COMMAND rpl --max-steps 1000 -e "(loop)")
 set_tests_properties(cli.step_budget_flag PROPERTIES PASS_REGULAR_EXPRESSION "step budget exhausted")
+
+if(ARPLAN_BUILD_SIM)
+  add_test(NAME cli.sim_commands
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_commands.sh $<TARGET_FILE:rpl>
+                   ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl)
+  set_tests_properties(cli.sim_commands PROPERTIES PASS_REGULAR_EXPRESSION "all rpl sim checks passed")
+endif()

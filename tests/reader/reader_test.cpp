@@ -250,9 +250,16 @@ TEST_F(ReaderTest, PositionsOfListsAndPrefixes) {
   const SourcePos* outer = rt.position_of(form);
   ASSERT_NE(outer, nullptr);
   EXPECT_EQ(to_string(*outer), "pos.rpl:1:1");
-  const SourcePos* tail = rt.position_of(cdr(form));
+  const SourcePos* tail = rt.position_of(cdr(form));  // a later cell: its element's position
   ASSERT_NE(tail, nullptr);
-  EXPECT_EQ(to_string(*tail), "pos.rpl:1:1");
+  EXPECT_EQ(to_string(*tail), "pos.rpl:2:3");
+  const SourcePos* last = rt.position_of(cdr(cdr(form)));
+  ASSERT_NE(last, nullptr);
+  EXPECT_EQ(to_string(*last), "pos.rpl:3:3");
+  Reader atoms(cx, "(x  yy\n 42)", "atoms.rpl");
+  Value atom_list = *atoms.read();
+  EXPECT_EQ(to_string(*rt.position_of(cdr(atom_list))), "atoms.rpl:1:5");
+  EXPECT_EQ(to_string(*rt.position_of(cdr(cdr(atom_list)))), "atoms.rpl:2:2");
   const SourcePos* inner = rt.position_of(car(cdr(form)));
   ASSERT_NE(inner, nullptr);
   EXPECT_EQ(to_string(*inner), "pos.rpl:2:3");

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <fstream>
 
-#include "sim/datum_bridge_reader.hpp"
+#include "sim/world_reader.hpp"
 #include "sim_test_worlds.hpp"
 
 namespace arplan::sim {
@@ -13,11 +13,9 @@ namespace {
 // The converted world, or the error message the conversion raised.
 std::string error_of(const std::string& text) {
   try {
-    world_from_datums(bridge_read_datums(text), "test.rpl");
+    world_from_datums(read_datums(text, "test.rpl"), "test.rpl");
   } catch (const WorldFileError& e) {
     return e.what();
-  } catch (const DatumSyntaxError& e) {
-    return "syntax " + std::to_string(e.line) + ":" + std::to_string(e.col) + ": " + e.what();
   }
   return "";
 }
@@ -58,16 +56,18 @@ TEST(WorldFile, ACupOnSomethingThatIsNoTableIsAnError) {
 
 TEST(WorldFile, SyntaxErrorsCarryTheirPosition) {
   EXPECT_EQ(error_of("(world w\n  (room :min (0 0)"),
-            "syntax 2:3: this list is never closed: expected ')'");
-  EXPECT_EQ(error_of("(world w))"), "syntax 1:10: unexpected ')'");
-  EXPECT_EQ(error_of("(world w \"open"), "syntax 1:15: this string is never closed: expected '\"'");
+            "test.rpl:2:3: end of file inside a list opened here");
+  EXPECT_EQ(error_of("(world w))"), "test.rpl:1:10: unexpected ')'");
+  EXPECT_EQ(error_of("(world w #(1 2))"), "test.rpl:1:10: expected a list, symbol, number or string");
+  EXPECT_EQ(error_of("(world w (a . b))"), "test.rpl:1:10: a dotted list has no meaning in a world file");
+  EXPECT_EQ(error_of(std::string(200, '(')).rfind("test.rpl:1:200: end of file", 0), 0u);
 }
 
 TEST(WorldFile, StructuralFaultsNameWhatWasExpected) {
   EXPECT_NE(error_of("(room)").find("test.rpl:1:1: expected a (world NAME ...) form"),
             std::string::npos);
   EXPECT_NE(error_of("(world w)").find("needs a (room ...)"), std::string::npos);
-  EXPECT_NE(error_of(std::string(kRoom) + " (sofa s))").find("test.rpl:2:3: unknown clause 'sofa'"),
+  EXPECT_NE(error_of(std::string(kRoom) + " (sofa s))").find("test.rpl:2:2: unknown clause 'sofa'"),
             std::string::npos);
   EXPECT_NE(error_of(std::string(kRoom) + " (table t :pose (0 0) :size (1 1 1)))")
                 .find("expected a pose (x y theta)"),
@@ -75,8 +75,8 @@ TEST(WorldFile, StructuralFaultsNameWhatWasExpected) {
   EXPECT_NE(error_of(std::string(kRoom) + " (table t :pose (0 0 zero) :size (1 1 1)))")
                 .find("test.rpl:2:22: expected a number, found a symbol"),
             std::string::npos);
-  EXPECT_NE(error_of(std::string(kRoom) + " (table t :pose (nan 0 0) :size (1 1 1)))")
-                .find("expected a finite number"),
+  EXPECT_NE(error_of(std::string(kRoom) + " (table t :pose (1e400 0 0) :size (1 1 1)))")
+                .find("test.rpl:2:18: float out of range"),
             std::string::npos);
   EXPECT_NE(error_of(std::string(kRoom) + " (table t :size (1 1 1)))").find("missing :pose"),
             std::string::npos);
@@ -127,7 +127,7 @@ TEST(WorldFile, TheConverterAcceptsADatumTreeFromAnyReader) {
 }
 
 TEST(WorldFile, DeeplyNestedInputIsRefusedNotOverflowed) {
-  const std::string deep(100000, '(');
+  const std::string deep = std::string(100000, '(') + std::string(100000, ')');
   EXPECT_NE(error_of(deep).find("nested too deeply"), std::string::npos);
 }
 

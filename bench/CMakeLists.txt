@@ -1,0 +1,4 @@
+# Benchmark programs built with the project (the script-driven ones need only rpl).
+if(ARPLAN_BUILD_SIM)
+  add_subdirectory(sim)
+endif()

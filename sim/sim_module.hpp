@@ -1,0 +1,24 @@
+// The simulator as a module that `rpl` loads on demand (libarplan_sim_module.so, next to the
+// program in ../lib/arplan/). Simbody, FCL and LAPACK are large shared libraries whose loading
+// would triple rpl's start-up, and most runs of rpl (scripts, the REPL, trace queries) never
+// touch the simulator; C++ hosts and the tests link arplan_sim statically instead.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace arplan::sim {
+
+// What the module offers its loader; the loader checks `version` before using the rest.
+struct SimModule {
+  static constexpr int kVersion = 1;
+  int version;
+  // `rpl sim ...` (see sim_command.hpp).
+  int (*run_command)(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+};
+
+}  // namespace arplan::sim
+
+// The module's one exported entry point.
+extern "C" const arplan::sim::SimModule* arplan_sim_module();
