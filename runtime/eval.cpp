@@ -3,6 +3,7 @@
 // site restores the context's stacks with ContextState before running Lisp code again.
 #include "runtime/eval.hpp"
 
+#include <exception>
 #include <fstream>
 #include <sstream>
 
@@ -176,27 +177,38 @@ void run_cleanup(Ctx& cx, Value* fp, Node* cleanup) {
 }
 }  // namespace
 
+// The cleanup runs after the catch block is left, with the exception held in an exception_ptr:
+// a cleanup may wait (a task evaporating runs cleanups that switch fibers), and switching
+// fibers inside a catch block would interleave the thread's record of caught exceptions.
 Value UnwindProtectNode::eval(Ctx& cx, Value* fp) const {
   ContextState state(cx);
   Value r;
+  std::exception_ptr pending;
+  NonLocalExit* exit = nullptr;  // lives in `pending`
   try {
     r = body->eval(cx, fp);
   } catch (NonLocalExit& e) {
-    state.restore(cx);
-    cx.push(e.tag);
-    cx.push(e.value);
-    run_cleanup(cx, fp, cleanup);
-    e.value = cx.pop();
-    e.tag = cx.pop();
-    throw;
+    exit = &e;
+    pending = std::current_exception();
   } catch (...) {
-    state.restore(cx);
-    run_cleanup(cx, fp, cleanup);
-    throw;
+    pending = std::current_exception();
   }
-  cx.push(r);
+  if (!pending) {
+    cx.push(r);
+    run_cleanup(cx, fp, cleanup);
+    return cx.pop();
+  }
+  state.restore(cx);
+  if (exit) {  // the exit's values stay rooted on the stack while the cleanup runs
+    cx.push(exit->tag);
+    cx.push(exit->value);
+  }
   run_cleanup(cx, fp, cleanup);
-  return cx.pop();
+  if (exit) {
+    exit->value = cx.pop();
+    exit->tag = cx.pop();
+  }
+  std::rethrow_exception(pending);
 }
 
 bool has_handler(Ctx& cx, Value condition) {

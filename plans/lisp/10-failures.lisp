@@ -1,4 +1,78 @@
 ;;; Plan failures: the condition hierarchy plans signal and handle. Plans extend it with
 ;;; define-condition, e.g. (define-condition cup-slipped (manipulation-failure) ()).
+;;; Every failure remembers the path of the task it was made in, and its message names it.
 
-(define-condition plan-failure (error) ())
+(defun %failure-text (c)
+  (let ((control (condition-slot c :format-control)))
+    (if control
+        (apply #'format nil control (condition-slot c :format-arguments))
+        (string-downcase (symbol-name (type-of c))))))
+
+(define-condition plan-failure (error)
+  ((task-path :initarg :task-path :reader failure-task-path :initform (current-task-path)))
+  (:report (lambda (c s)
+             (format s "~a~@[ (in task ~s)~]" (%failure-text c) (%trace-form (failure-task-path c))))))
+
+;; A Lisp error that ended a task, as its parent sees it: a plan failure that keeps the error.
+(define-condition task-error (plan-failure)
+  ((original :initarg :original :reader task-error-original))
+  (:report (lambda (c s)
+             (format s "~a (in task ~s)" (task-error-original c)
+                     (%trace-form (failure-task-path c))))))
+
+(defun %task-error (original path)
+  (make-condition 'task-error :original original :task-path path))
+
+;; try-all and try-in-order when every alternative failed.
+(define-condition composite-failure (plan-failure)
+  ((failures :initarg :failures :reader composite-failures))
+  (:report (lambda (c s)
+             (format s "all ~d alternatives failed: ~{~a~^; ~}"
+                     (length (composite-failures c)) (composite-failures c)))))
+
+(defun %composite-failure (failures)
+  (make-condition 'composite-failure :failures failures))
+
+(define-condition navigation-failure (plan-failure) ())
+(define-condition perception-failure (plan-failure) ())
+(define-condition manipulation-failure (plan-failure)
+  ((reason :initarg :reason :initform nil :reader failure-reason)))
+
+(defun fail (&rest args)
+  "(fail), (fail \"format\" args...) or (fail 'failure-type :initarg value ...): signals a
+plan failure in the current task."
+  (cond ((null args) (error 'plan-failure))
+        ((stringp (car args))
+         (error 'plan-failure :format-control (car args) :format-arguments (cdr args)))
+        (t (apply #'error args))))
+
+;; (with-failure-handling ((TYPE (VAR) HANDLER...) ...) BODY...): runs BODY; a failure of a
+;; TYPE runs its HANDLER, in which (retry) runs BODY again and (return V) returns V. A handler
+;; that ends normally lets the failure go on.
+(defmacro with-failure-handling (clauses &body body)
+  (let ((again (gensym "retry")) (failure (gensym "failure")))
+    `(block nil
+       (let ((,again (list nil)))
+         (loop
+           (catch ,again
+             (return
+               (handler-case (progn ,@body)
+                 ,@(mapcar (lambda (clause)
+                             (let ((var (or (car (cadr clause)) (gensym "ignored"))))
+                               `(,(car clause) (,failure)
+                                 (flet ((retry () (throw ,again nil)))
+                                   (let ((,var ,failure))
+                                     ,@(cddr clause)))
+                                 (error ,failure))))
+                           clauses)))))))))
+
+;; (with-retry-counters ((NAME N) ...) BODY...): in BODY, (do-retry NAME FORMS...) runs FORMS
+;; (typically (retry)) at most N times in all.
+(defmacro with-retry-counters (counters &body body)
+  `(let ,(mapcar (lambda (c) (list (car c) (cadr c))) counters)
+     ,@body))
+
+(defmacro do-retry (counter &body forms)
+  `(when (> ,counter 0)
+     (setq ,counter (- ,counter 1))
+     ,@forms))

@@ -1,0 +1,145 @@
+#include "plans/control.hpp"
+
+#include <exception>
+
+#include "plans/plan_runtime.hpp"
+#include "runtime/errors.hpp"
+
+namespace arplan::plans {
+
+namespace {
+
+// A child's failure as the parent sees it: plan failures cross task boundaries as they are;
+// any other Lisp error becomes a task-error (a plan failure) that names the failed task.
+[[noreturn]] void signal_failure_of(Ctx& cx, Task* child) {
+  Value e = child->error;
+  Value kind = e.is(Type::Condition) ? e.as<Condition>()->kind : Value::nil();
+  if (!cx.rt.subtype_of(kind, Value::object(cx.rt.intern("plan-failure"))))
+    e = cx.call(Value::object(cx.rt.intern("%task-error")), {e, child->path});
+  throw_condition(cx, e);
+}
+
+[[noreturn]] void signal_composite_failure(Ctx& cx, const std::vector<Task*>& children) {
+  StackMark mark(cx);
+  Value errors = Value::nil();
+  cx.push(errors);
+  Value* slot = cx.sp - 1;
+  for (size_t i = children.size(); i-- > 0;) *slot = cx.rt.cons(children[i]->error, *slot);
+  throw_condition(cx, cx.call(Value::object(cx.rt.intern("%composite-failure")), {*slot}));
+}
+
+// The first child to have ended with `status` (any ended child when `any`), or null.
+Task* first_ended(const std::vector<Task*>& children, TaskStatus status, bool any = false) {
+  Task* first = nullptr;
+  for (Task* c : children)
+    if (has_ended(c->status) && (any || c->status == status) &&
+        (!first || c->end_order < first->end_order))
+      first = c;
+  return first;
+}
+
+bool all_ended(const std::vector<Task*>& children) {
+  for (Task* c : children)
+    if (!has_ended(c->status)) return false;
+  return true;
+}
+
+Value results_of(Ctx& cx, const std::vector<Task*>& children) {
+  Value list = Value::nil();
+  for (size_t i = children.size(); i-- > 0;) list = cx.rt.cons(children[i]->result, list);
+  return list;
+}
+
+class Join {
+ public:
+  Join(Ctx& cx, Scheduler& s, std::vector<Task*>& kids) : cx_(cx), s_(s), kids_(kids) {}
+
+  Value sequential(const std::vector<ChildSpec>& specs, bool until_success) {
+    Value last = Value::nil();
+    for (const ChildSpec& spec : specs) {
+      Task* k = s_.spawn(cx_, spec.name, spec.thunk, spec.code);
+      kids_.push_back(k);
+      s_.await_end(cx_, {k});
+      if (k->status == TaskStatus::Succeeded) {
+        if (until_success) return k->result;
+        last = k->result;
+      } else if (!until_success) {
+        signal_failure_of(cx_, k);
+      }
+    }
+    if (until_success) signal_composite_failure(cx_, kids_);
+    return last;
+  }
+
+  Value parallel(ChildMode mode, const std::vector<ChildSpec>& specs,
+                 const std::vector<std::pair<size_t, size_t>>& orders) {
+    for (const ChildSpec& spec : specs) kids_.push_back(s_.spawn(cx_, spec.name, spec.thunk, spec.code));
+    for (auto [before, after] : orders) kids_[after]->start_after.push_back(kids_[before]);
+    for (;;) {
+      if (mode == ChildMode::Par) {
+        if (Task* failed = first_ended(kids_, TaskStatus::Failed)) return decide(failed);
+        if (all_ended(kids_)) return results_of(cx_, kids_);
+      } else if (mode == ChildMode::Pursue) {
+        if (Task* first = first_ended(kids_, TaskStatus::Succeeded, true)) return decide(first);
+      } else {
+        if (Task* won = first_ended(kids_, TaskStatus::Succeeded)) return decide(won);
+        if (all_ended(kids_)) signal_composite_failure(cx_, kids_);
+      }
+      s_.wait(cx_);
+    }
+  }
+
+ private:
+  // `decider` settles the parent: the others evaporate, and once they have ended the parent
+  // takes its value or its failure.
+  Value decide(Task* decider) {
+    for (Task* k : kids_)
+      if (k != decider) s_.evaporate(k);
+    s_.await_end(cx_, kids_);
+    if (decider->status != TaskStatus::Succeeded) signal_failure_of(cx_, decider);
+    return decider->result;
+  }
+
+  Ctx& cx_;
+  Scheduler& s_;
+  std::vector<Task*>& kids_;
+};
+
+}  // namespace
+
+Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& children,
+                   const std::vector<std::pair<size_t, size_t>>& orders) {
+  Scheduler& s = PlanRuntime::of(cx.rt).scheduler();
+  if (!Scheduler::task_of(cx)) simple_error(cx, "plan forms run inside a top-level plan");
+  std::vector<Task*> kids;
+  Join join(cx, s, kids);
+  std::exception_ptr pending;
+  Value result;
+  try {
+    if (mode == ChildMode::Seq || mode == ChildMode::TryInOrder)
+      result = join.sequential(children, mode == ChildMode::TryInOrder);
+    else
+      result = join.parallel(mode, children, orders);
+  } catch (...) {
+    pending = std::current_exception();
+  }
+  if (pending) {
+    // The parent is failing or evaporating; its children end first (outside the catch block,
+    // since waiting switches fibers).
+    for (Task* k : kids) s.evaporate(k);
+    for (bool waited = false; !waited;) {
+      std::exception_ptr evaporated;
+      try {
+        s.await_end(cx, kids);
+        waited = true;
+      } catch (const Fiber::Unwind&) {  // asked to evaporate meanwhile: that is the outcome now
+        evaporated = std::current_exception();
+      }
+      if (evaporated) pending = evaporated;
+    }
+    std::rethrow_exception(pending);
+  }
+  return result;
+}
+
+}  // namespace arplan::plans

@@ -1,0 +1,33 @@
+// The control forms' common core: run child tasks under one of CRAM's combinators and decide
+// the parent's outcome from theirs.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "runtime/runtime.hpp"
+
+namespace arplan::plans {
+
+enum class ChildMode {
+  Seq,         // one after another; the first failure fails the parent
+  Par,         // all at once; the first failure evaporates the rest and fails the parent
+  Pursue,      // all at once; the first to end (succeeding or failing) decides, the rest evaporate
+  TryAll,      // all at once; the first success decides; all failing is a composite failure
+  TryInOrder,  // one after another until one succeeds; all failing is a composite failure
+};
+
+struct ChildSpec {
+  Value name;   // its path element
+  Value thunk;  // what it runs
+  Value code;   // the form, for the code tree
+};
+
+// Runs `children` as sub-tasks of the current task and returns the parent's value: the last
+// child's (Seq), the list of all children's (Par), or the deciding child's (the others).
+// `orders` are (before, after) indices into `children`: `after` starts once `before` ended.
+// No child outlives the call, whatever ends it.
+Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& children,
+                   const std::vector<std::pair<size_t, size_t>>& orders);
+
+}  // namespace arplan::plans

@@ -1,0 +1,171 @@
+// The Lisp natives behind the plan forms (plans/lisp/20-tasks.lisp wraps them in macros):
+// running top-level plans and child tasks, the clock, the trace, process modules, and the
+// code tree.
+#include <cmath>
+
+#include "plans/control.hpp"
+#include "plans/installers.hpp"
+#include "plans/plan_runtime.hpp"
+#include "runtime/errors.hpp"
+
+namespace arplan::plans {
+
+namespace {
+
+PlanRuntime& plans_of(Ctx& cx) { return PlanRuntime::of(cx.rt); }
+
+std::vector<Value> list_items(Ctx& cx, Value list, const char* what) {
+  std::vector<Value> items;
+  Value p = list;
+  for (; p.is_cons(); p = cdr(p)) items.push_back(car(p));
+  if (!p.is_nil()) type_error(cx, list, what);
+  return items;
+}
+
+double number_of(Ctx& cx, Value v) {
+  if (v.is_fixnum()) return static_cast<double>(v.as_fixnum());
+  if (v.is(Type::Float)) return v.as<Float>()->value;
+  type_error(cx, v, "a number");
+}
+
+Value top_level(Ctx& cx, const Value* a, int) {
+  return plans_of(cx).run_top_level(cx, a[0], a[1], a[2]);
+}
+
+ChildMode mode_of(Ctx& cx, Value v) {
+  const std::string_view name = symbol_name(v);
+  if (name == "seq") return ChildMode::Seq;
+  if (name == "par") return ChildMode::Par;
+  if (name == "pursue") return ChildMode::Pursue;
+  if (name == "try-all") return ChildMode::TryAll;
+  if (name == "try-in-order") return ChildMode::TryInOrder;
+  type_error(cx, v, "one of :seq :par :pursue :try-all :try-in-order");
+}
+
+// (%run-children MODE NAMES THUNKS CODES ORDERS): ORDERS is a list of (BEFORE . AFTER) indices.
+Value run_children_native(Ctx& cx, const Value* a, int) {
+  const ChildMode mode = mode_of(cx, a[0]);
+  const std::vector<Value> names = list_items(cx, a[1], "a list of task names");
+  const std::vector<Value> thunks = list_items(cx, a[2], "a list of functions");
+  const std::vector<Value> codes = list_items(cx, a[3], "a list of forms");
+  if (names.size() != thunks.size() || codes.size() != thunks.size())
+    simple_error(cx, "%run-children: as many names and forms as functions are needed");
+  std::vector<ChildSpec> specs;
+  for (size_t i = 0; i < names.size(); ++i) specs.push_back({names[i], thunks[i], codes[i]});
+  std::vector<std::pair<size_t, size_t>> orders;
+  for (Value order : list_items(cx, a[4], "a list of (before . after) pairs")) {
+    Value before = car(order), after = cdr(order);
+    if (!before.is_fixnum() || !after.is_fixnum() || before.as_fixnum() < 0 ||
+        after.as_fixnum() < 0 || static_cast<size_t>(before.as_fixnum()) >= specs.size() ||
+        static_cast<size_t>(after.as_fixnum()) >= specs.size() || before == after)
+      type_error(cx, order, "a (before . after) pair of distinct step indices");
+    orders.emplace_back(before.as_fixnum(), after.as_fixnum());
+  }
+  return run_children(cx, mode, specs, orders);
+}
+
+Value current_task(Ctx& cx, const Value*, int) {
+  Task* t = Scheduler::task_of(cx);
+  return t ? Value::fixnum(t->id) : Value::nil();
+}
+
+Value current_task_path(Ctx& cx, const Value*, int) {
+  Task* t = Scheduler::task_of(cx);
+  return t ? t->path : Value::nil();
+}
+
+Value sim_time(Ctx& cx, const Value*, int) { return cx.rt.make_float(plan_time(cx)); }
+
+Value wait_duration(Ctx& cx, const Value* a, int) {
+  advance_time(cx, number_of(cx, a[0]));
+  return Value::nil();
+}
+
+// (%trace-event KIND KEY VALUE ...): KIND and the keys are symbols or strings.
+Value trace_event(Ctx& cx, const Value* a, int n) {
+  if (n % 2 == 0) simple_error(cx, "%trace-event: keys and values must come in pairs");
+  auto text_of = [&](Value v) -> std::string {
+    if (v.is(Type::String)) return v.as<String>()->data;
+    if (v.is(Type::Symbol)) return std::string(symbol_name(v));
+    type_error(cx, v, "a symbol or a string");
+  };
+  std::map<std::string, TraceValue> fields;
+  for (int i = 1; i + 1 < n; i += 2) fields[text_of(a[i])] = TraceRecorder::field(cx, a[i + 1]);
+  plans_of(cx).record(cx, text_of(a[0]), std::move(fields));
+  return Value::nil();
+}
+
+Value pm_execute(Ctx& cx, const Value* a, int) {
+  return plans_of(cx).execute(cx, std::string(symbol_name(a[0])), a[1]);
+}
+
+Value register_process_module_native(Ctx& cx, const Value* a, int) {
+  if (!a[0].is(Type::Symbol) || a[0].is_nil()) type_error(cx, a[0], "a symbol naming the module");
+  plans_of(cx).register_lisp_process_module(std::string(symbol_name(a[0])), a[1]);
+  return a[0];
+}
+
+Value replace_task_code(Ctx& cx, const Value* a, int) {
+  if (!a[0].is_cons()) type_error(cx, a[0], "a task path (a non-empty list)");
+  plans_of(cx).code_tree().replace(TraceRecorder::sexp(cx, a[0]), a[1], a[2]);
+  return a[0];
+}
+
+Value task_code(Ctx& cx, const Value* a, int) {
+  CodeTree& tree = plans_of(cx).code_tree();
+  const std::string path = TraceRecorder::sexp(cx, a[0]);
+  if (const CodeTree::Replacement* r = tree.replacement(path)) return r->code;
+  auto it = tree.recorded().find(path);
+  return it == tree.recorded().end() ? Value::nil() : it->second;
+}
+
+Value clear_code_replacements(Ctx& cx, const Value*, int) {
+  plans_of(cx).code_tree().clear_replacements();
+  return Value::nil();
+}
+
+// ((PATH . STATUS) ...) of the last run, in creation order.
+Value task_tree(Ctx& cx, const Value*, int) {
+  const auto& tasks = plans_of(cx).scheduler().tasks();
+  Value list = Value::nil();
+  for (size_t i = tasks.size(); i-- > 0;)
+    list = cx.rt.cons(cx.rt.cons(tasks[i]->path, cx.rt.keyword(status_name(tasks[i]->status))),
+                      list);
+  return list;
+}
+
+}  // namespace
+
+void install_task_natives(Runtime& rt) {
+  PlanRuntime::of(rt);
+  rt.define_native("%top-level", top_level, 3,
+                   "(%top-level NAME THUNK CODE): runs THUNK as the root task of a new run.");
+  rt.define_native("%run-children", run_children_native, 5,
+                   "(%run-children MODE NAMES THUNKS CODES ORDERS): behind seq, par, pursue, "
+                   "try-all, try-in-order and partial-order.");
+  rt.define_native("current-task", current_task, 0,
+                   "The id of the task running this code, or nil outside a plan.");
+  rt.define_native("current-task-path", current_task_path, 0,
+                   "The path of the task running this code, innermost first; nil outside a plan.");
+  rt.define_native("sim-time", sim_time, 0, "The simulated clock of the current run, in seconds.");
+  rt.define_native("wait-duration", wait_duration, 1,
+                   "(wait-duration SECONDS): lets SECONDS of simulated time pass for this task.");
+  rt.define_native("%trace-event", trace_event, Arity::at_least(1),
+                   "(%trace-event KIND KEY VALUE ...): adds an event to the run's trace.");
+  rt.define_native("pm-execute", pm_execute, 2,
+                   "(pm-execute MODULE ACTION): runs ACTION on the process module named MODULE.");
+  rt.define_native("register-process-module", register_process_module_native, 2,
+                   "(register-process-module NAME FUNCTION): FUNCTION runs each action given to "
+                   "the module NAME.");
+  rt.define_native("%replace-task-code", replace_task_code, 3,
+                   "(%replace-task-code PATH CODE THUNK): behind replace-task-code.");
+  rt.define_native("task-code", task_code, 1,
+                   "(task-code PATH): the code the node at PATH runs: its replacement if it has "
+                   "one, else what it ran in the last run.");
+  rt.define_native("clear-code-replacements", clear_code_replacements, 0,
+                   "Forgets every replace-task-code.");
+  rt.define_native("task-tree", task_tree, 0,
+                   "The last run's tasks as ((PATH . STATUS) ...), in creation order.");
+}
+
+}  // namespace arplan::plans
