@@ -28,22 +28,6 @@ namespace {
   throw_condition(cx, cx.call(Value::object(cx.rt.intern("%composite-failure")), {*slot}));
 }
 
-// The first child to have ended with `status` (any ended child when `any`), or null.
-Task* first_ended(const std::vector<Task*>& children, TaskStatus status, bool any = false) {
-  Task* first = nullptr;
-  for (Task* c : children)
-    if (has_ended(c->status) && (any || c->status == status) &&
-        (!first || c->end_order < first->end_order))
-      first = c;
-  return first;
-}
-
-bool all_ended(const std::vector<Task*>& children) {
-  for (Task* c : children)
-    if (!has_ended(c->status)) return false;
-  return true;
-}
-
 Value results_of(Ctx& cx, const std::vector<Task*>& children) {
   Value list = Value::nil();
   for (size_t i = children.size(); i-- > 0;) list = cx.rt.cons(children[i]->result, list);
@@ -74,18 +58,24 @@ class Join {
   Value parallel(ChildMode mode, const std::vector<ChildSpec>& specs,
                  const std::vector<std::pair<size_t, size_t>>& orders) {
     for (const ChildSpec& spec : specs) kids_.push_back(s_.spawn(cx_, spec.name, spec.thunk, spec.code));
-    for (auto [before, after] : orders) kids_[after]->start_after.push_back(kids_[before]);
-    for (;;) {
-      if (mode == ChildMode::Par) {
-        if (Task* failed = first_ended(kids_, TaskStatus::Failed)) return decide(failed);
-        if (all_ended(kids_)) return results_of(cx_, kids_);
-      } else if (mode == ChildMode::Pursue) {
-        if (Task* first = first_ended(kids_, TaskStatus::Succeeded, true)) return decide(first);
-      } else {
-        if (Task* won = first_ended(kids_, TaskStatus::Succeeded)) return decide(won);
-        if (all_ended(kids_)) signal_composite_failure(cx_, kids_);
+    for (auto [before, after] : orders) {
+      kids_[after]->start_after.push_back(kids_[before]);
+      kids_[before]->successors.push_back(kids_[after]);
+    }
+    // The children's ends, in the order they happened; each is looked at once.
+    const std::vector<Task*>& ended = Scheduler::task_of(cx_)->ended_children;
+    for (size_t seen = 0;; s_.wait(cx_)) {
+      for (; seen < ended.size(); ++seen) {
+        Task* k = ended[seen];
+        const bool decides = mode == ChildMode::Pursue ||
+                             (mode == ChildMode::Par && k->status == TaskStatus::Failed) ||
+                             (mode == ChildMode::TryAll && k->status == TaskStatus::Succeeded);
+        if (decides) return decide(k);
       }
-      s_.wait(cx_);
+      if (seen == kids_.size()) {
+        if (mode == ChildMode::TryAll) signal_composite_failure(cx_, kids_);
+        return mode == ChildMode::Par ? results_of(cx_, kids_) : Value::nil();
+      }
     }
   }
 
@@ -112,6 +102,9 @@ Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& childr
   Scheduler& s = PlanRuntime::of(cx.rt).scheduler();
   if (!Scheduler::task_of(cx)) simple_error(cx, "plan forms run inside a top-level plan");
   std::vector<Task*> kids;
+  // Every earlier child of this task has ended (no join outlives its children), so the
+  // record of ends starts afresh.
+  Scheduler::task_of(cx)->ended_children.clear();
   Join join(cx, s, kids);
   std::exception_ptr pending;
   Value result;

@@ -89,7 +89,6 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
   now_ = 0;
   steps_ = 0;
   timer_sequence_ = 0;
-  ended_count_ = 0;
   code_tree_.clear_recorded();
   running_ = true;
   std::exception_ptr fatal;
@@ -194,13 +193,15 @@ void Scheduler::finish(Ctx& cx, Task* t) {
   disarm_timer(t);
   t->evaporating = false;
   t->ended_at = now_;
-  t->end_order = ++ended_count_;
   record_end(cx, t);
   t->fiber.reset();
   if (!t->parent) return;
-  wake(t->parent);
-  for (Task* sibling : t->parent->children)  // partial order: those waiting for t to end
-    if (!sibling->start_after.empty() && !has_ended(sibling->status)) wake(sibling);
+  // The parent hears of a child's end before any sibling runs again: a par's first failure,
+  // a pursue's first end or a try-all's first success evaporates the siblings at that instant,
+  // instead of letting those already queued run on.
+  t->parent->ended_children.push_back(t);
+  wake(t->parent, /*urgent=*/true);
+  for (Task* successor : t->successors) wake(successor);  // partial order: waiting for t
 }
 
 void Scheduler::set_status(Task* t, TaskStatus s) {

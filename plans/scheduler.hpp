@@ -43,7 +43,8 @@ class Scheduler {
   // Suspends the current task until something wakes it. Throws Fiber::Unwind when the task
   // is asked to evaporate.
   void wait(Ctx& cx);
-  // Queues t to run. An urgent wake-up (a fluent changed) runs before the tasks already queued.
+  // Queues t to run. An urgent wake-up (a fluent changed, a child ended) runs before the tasks
+  // already queued.
   void wake(Task* t, bool urgent = false);
   // Suspends the current task for `seconds` of simulated time.
   void sleep(Ctx& cx, double seconds);
@@ -75,7 +76,6 @@ class Scheduler {
   std::map<TimerKey, Task*> timers_;
   uint64_t timer_sequence_ = 0;
   uint64_t steps_ = 0;
-  uint64_t ended_count_ = 0;
   double now_ = 0;
   bool running_ = false;
 };

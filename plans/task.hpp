@@ -37,9 +37,10 @@ struct Task {
   bool timer_armed = false;
   TimerKey timer{};
   double created_at = 0, started_at = -1, ended_at = -1;
-  uint64_t end_order = 0;  // 1 for the first task of the run to end, 2 for the next, ...
   std::map<std::string, int> child_names;  // how often each child name was used, for paths
+  std::vector<Task*> ended_children;  // in the order they ended, since the current join began
   std::vector<Task*> start_after;  // partial-order: tasks that must end before this one runs
+  std::vector<Task*> successors;   // partial-order: the tasks whose start_after holds this one
   std::unique_ptr<Fiber> fiber;
 };
 
