@@ -1,5 +1,13 @@
 # Layer 7: the rpl program.
-add_executable(rpl main.cpp repl.cpp sim_loader.cpp)
+add_executable(rpl
+  golden_test_command.cpp
+  main.cpp
+  projection.cpp
+  repl.cpp
+  run_command.cpp
+  sim_loader.cpp
+  trace_command.cpp
+)
 # The simulator module resolves the runtime's symbols against rpl itself (sim/sim_module.hpp).
 set_target_properties(rpl PROPERTIES ENABLE_EXPORTS ON)
 target_link_libraries(rpl PRIVATE arplan_interpreter arplan_prolog arplan_plans)

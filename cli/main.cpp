@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "cli/plan_commands.hpp"
+#include "cli/projection.hpp"
 #include "cli/repl.hpp"
 #include "cli/sim_loader.hpp"
 #include "plans/plans.hpp"
@@ -17,11 +19,17 @@ namespace {
 
 constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
        rpl [options] -e EXPR
+       rpl run PLAN.rpl --world WORLD.rpl [--seed N] [--trace FILE] [--dot FILE]
+       rpl trace TRACE.jsonl 'QUERY'
+       rpl test DIR [--update]
        rpl sim scenario|sweep|render ...
 
   FILE.rpl            load and run a file of Lisp forms
   -e EXPR             evaluate EXPR and print its value
   (no file, no -e)    start the interactive REPL
+  run ...             project a plan in a simulated world and summarise the run
+  trace ...           answer a Prolog query over a saved execution trace
+  test ...            golden-trace regression tests over a directory of plans
   sim ...             the simulator on its own (rpl sim --help)
 
 options:
@@ -66,7 +74,14 @@ int run_sim(int argc, char** argv) {
 }
 
 int run(int argc, char** argv) {
-  if (argc > 1 && std::strcmp(argv[1], "sim") == 0) return run_sim(argc, argv);
+  if (argc > 1) {
+    const std::string command = argv[1];
+    const std::vector<std::string> rest(argv + 2, argv + argc);
+    if (command == "sim") return run_sim(argc, argv);
+    if (command == "run") return arplan::cli::run_command(rest);
+    if (command == "trace") return arplan::cli::trace_command(rest);
+    if (command == "test") return arplan::cli::golden_test_command(rest);
+  }
   arplan::Interpreter::Options options;
   std::vector<std::string> expressions;
   std::string file;
@@ -108,6 +123,7 @@ int run(int argc, char** argv) {
     arplan::Interpreter lisp(options);
     arplan::install_prolog(lisp.runtime());
     arplan::install_plans(lisp.runtime());
+    arplan::cli::define_use_world(lisp);
     if (!file.empty()) {
       if (options.sandboxed) {
         // The sandbox keeps Lisp code away from files; the file named on the command line is

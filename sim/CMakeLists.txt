@@ -33,6 +33,7 @@ add_library(arplan_sim_objects OBJECT
   map_render.cpp
   navigation.cpp
   perception.cpp
+  projection.cpp
   raster_image.cpp
   scenario.cpp
   sim_command.cpp
@@ -52,7 +53,7 @@ set(SIM_SYSTEM_LIBRARIES ${Simbody_LIBRARIES} fcl ccd PNG::PNG Threads::Threads)
 
 add_library(arplan_sim STATIC ${SIM_OBJECTS})
 target_include_directories(arplan_sim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(arplan_sim PUBLIC arplan_runtime Eigen3::Eigen Threads::Threads
+target_link_libraries(arplan_sim PUBLIC arplan_runtime arplan_plans Eigen3::Eigen Threads::Threads
                       PRIVATE ${SIM_SYSTEM_LIBRARIES})
 
 # Loaded by `rpl` with dlopen the first time a command needs the simulator, so that Simbody's,

@@ -4,18 +4,25 @@
 // touch the simulator; C++ hosts and the tests link arplan_sim statically instead.
 #pragma once
 
+#include <cstdint>
 #include <iosfwd>
 #include <string>
 #include <vector>
+
+#include "runtime/runtime.hpp"
 
 namespace arplan::sim {
 
 // What the module offers its loader; the loader checks `version` before using the rest.
 struct SimModule {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
   int version;
   // `rpl sim ...` (see sim_command.hpp).
   int (*run_command)(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+  // Projects plans in the world of `world_file` (see projection.hpp); false with `error` set
+  // when the file cannot be read.
+  bool (*install_projection)(Runtime& rt, const std::string& world_file, uint64_t seed,
+                             std::string& error);
 };
 
 }  // namespace arplan::sim

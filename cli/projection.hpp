@@ -1,0 +1,39 @@
+// Projecting a plan file in a simulated world: what `rpl run` and `rpl test` share.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+
+#include "plans/trace.hpp"
+#include "runtime/interpreter.hpp"
+
+namespace arplan::cli {
+
+struct ProjectionRequest {
+  std::string plan_file;
+  std::string world_file;
+  uint64_t seed = 1;
+  std::string plan;  // the top-level plan to run; the file's last one when empty
+};
+
+struct Projection {
+  std::unique_ptr<Interpreter> lisp;  // kept, so the REPL can look at the run afterwards
+  std::string plan;                   // the top-level plan that ran
+  bool succeeded = false;
+  std::string failure;  // the plan's failure, when it failed
+  double duration = 0;  // simulated seconds
+  const plans::Trace* trace = nullptr;
+};
+
+// Sets up an interpreter with the plan layer and the world, loads the plan file and runs the
+// top-level plan. Returns false, having written why to `err`, when the run could not start
+// (no simulator, a bad world or plan file, no top-level plan); a plan that fails is a result.
+bool project(const ProjectionRequest& request, Projection& out, std::ostream& err);
+
+// Defines (use-world FILE &optional (SEED 1)) for the REPL and scripts: later top-level plans
+// are projected in the world of FILE.
+void define_use_world(Interpreter& lisp);
+
+}  // namespace arplan::cli

@@ -1,0 +1,221 @@
+#include "sim/projection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "plans/plan_runtime.hpp"
+#include "runtime/errors.hpp"
+#include "runtime/fiber.hpp"
+#include "sim/manipulation.hpp"
+#include "sim/navigation.hpp"
+#include "sim/perception.hpp"
+#include "sim/sim_world.hpp"
+
+namespace arplan::sim {
+
+namespace {
+
+struct Projection {
+  WorldSpec spec;
+  uint64_t seed;
+  std::unique_ptr<SimWorld> world;
+};
+
+const ForeignClass kProjectionClass{"projection", [](void*, Marker&) {},
+                                    [](void* data) { delete static_cast<Projection*>(data); }};
+
+constexpr const char* kProjectionSymbol = "%projection";
+
+Projection& projection_of(Ctx& cx) {
+  Value v = cx.rt.intern(kProjectionSymbol)->value;
+  if (!v.is(Type::Foreign) || v.as<Foreign>()->cls != &kProjectionClass)
+    simple_error(cx, "no projection world is installed");
+  return *static_cast<Projection*>(v.as<Foreign>()->data);
+}
+
+Value call(Ctx& cx, const char* function, std::initializer_list<Value> args) {
+  return cx.call(Value::object(cx.rt.intern(function)), args);
+}
+
+Value prop(Ctx& cx, Value designator, const char* key) {
+  return call(cx, "desig-prop-value", {designator, Value::object(cx.rt.intern(key))});
+}
+
+double number(Ctx& cx, Value v, const char* what) {
+  if (v.is_fixnum()) return static_cast<double>(v.as_fixnum());
+  if (v.is(Type::Float) && std::isfinite(v.as<Float>()->value)) return v.as<Float>()->value;
+  type_error(cx, v, what);
+}
+
+std::vector<double> numbers(Ctx& cx, Value list, size_t min, size_t max, const char* what) {
+  std::vector<double> out;
+  Value p = list;
+  for (; p.is_cons() && out.size() < max; p = cdr(p)) out.push_back(number(cx, car(p), what));
+  if (!p.is_nil() || out.size() < min) type_error(cx, list, what);
+  return out;
+}
+
+Value number_list(Runtime& rt, std::initializer_list<double> xs) {
+  Value list = Value::nil();
+  for (auto it = std::rbegin(xs); it != std::rend(xs); ++it) list = rt.cons(rt.make_float(*it), list);
+  return list;
+}
+
+Arm arm_of(Ctx& cx, Value action) {
+  Value a = prop(cx, action, "arm");
+  const std::string_view name = symbol_name(a);
+  if (a.is(Type::Symbol) && name == "left") return Arm::Left;
+  if (a.is(Type::Symbol) && name == "right") return Arm::Right;
+  type_error(cx, a, "an arm, :left or :right");
+}
+
+// Signals a plan failure of `type` carrying the sim's reason.
+[[noreturn]] void fail(Ctx& cx, const char* type, Reason reason, const std::string& message) {
+  Runtime& rt = cx.rt;
+  call(cx, "fail",
+       {Value::object(rt.intern(type)), rt.keyword("reason"),
+        Value::object(rt.intern(reason_name(reason))), rt.keyword("format-control"),
+        rt.make_string(message), rt.keyword("format-arguments"), Value::nil()});
+  simple_error(cx, message);  // fail never returns
+}
+
+// Brings the world's clock to the plan's, runs `act` on the world, then replays what happened:
+// the plan's clock advances to each world event in turn, which enters the trace at its time,
+// and then to the end of the action.
+template <typename Act>
+void act_in_time(Ctx& cx, Projection& p, Act act) {
+  SimWorld& w = *p.world;
+  const double start = plans::plan_time(cx);
+  w.advance(start - w.now());
+  const size_t first = w.events().size();
+  act(w);
+  const double end = w.now();
+  std::vector<SimEvent> happened(w.events().begin() + static_cast<long>(first), w.events().end());
+  std::stable_sort(happened.begin(), happened.end(),
+                   [](const SimEvent& a, const SimEvent& b) { return a.time < b.time; });
+  plans::PlanRuntime& plans = plans::PlanRuntime::of(cx.rt);
+  auto advance_to = [&](double t) {
+    if (t > plans::plan_time(cx)) plans::advance_time(cx, t - plans::plan_time(cx));
+  };
+  for (const SimEvent& e : happened) {
+    advance_to(e.time);
+    plans.record(cx, "world",
+                 {{"event", event_kind_name(e.kind)},
+                  {"subject", e.subject},
+                  {"other", e.other},
+                  {"reason", e.reason == Reason::None ? "" : reason_name(e.reason)},
+                  {"pose", std::vector<double>{e.pose.x, e.pose.y, e.pose.theta}},
+                  {"position", std::vector<double>{e.position.x, e.position.y, e.position.z}},
+                  {"covariance",
+                   std::vector<double>{e.covariance[0], e.covariance[1], e.covariance[2]}}});
+  }
+  advance_to(end);
+}
+
+Value navigation(Ctx& cx, Value action) {
+  Projection& p = projection_of(cx);
+  const std::vector<double> g = numbers(cx, prop(cx, action, "goal-pose"), 3, 3,
+                                        "a goal pose (x y theta) of finite numbers");
+  NavigationResult r;
+  act_in_time(cx, p, [&](SimWorld& w) { r = navigate(w, {g[0], g[1], g[2]}); });
+  if (!r.ok())
+    fail(cx, "navigation-failure", r.reason,
+         std::string("cannot reach (") + std::to_string(g[0]) + " " + std::to_string(g[1]) +
+             "): " + reason_name(r.reason) + (r.blocked_by.empty() ? "" : " by " + r.blocked_by));
+  return number_list(cx.rt, {r.reached.x, r.reached.y, r.reached.theta});
+}
+
+// What perception is asked for: the object's name if the designator has one, else its type.
+std::string query_of(Ctx& cx, Value object) {
+  Value name = prop(cx, object, "name");
+  if (name.is_nil()) name = prop(cx, object, "type");
+  if (!name.is(Type::Symbol) || name.is_nil())
+    type_error(cx, object, "an object designator with a (name N) or a (type T)");
+  return std::string(symbol_name(name));
+}
+
+Value perception(Ctx& cx, Value action) {
+  Projection& p = projection_of(cx);
+  const std::string query = query_of(cx, prop(cx, action, "object"));
+  PerceptionResult r;
+  act_in_time(cx, p, [&](SimWorld& w) { r = perceive(w, query); });
+  if (!r.ok() || r.detections.empty())
+    fail(cx, "perception-failure", r.ok() ? Reason::NotVisible : r.reason,
+         "cannot see " + query + ": " + reason_name(r.ok() ? Reason::NotVisible : r.reason));
+  const auto nearest = std::min_element(
+      r.detections.begin(), r.detections.end(),
+      [](const Detection& a, const Detection& b) { return a.range < b.range; });
+  Runtime& rt = cx.rt;
+  StackMark mark(cx);
+  cx.push(number_list(rt, {nearest->position.x, nearest->position.y, nearest->position.z}));
+  cx.push(number_list(rt, {nearest->covariance[0], nearest->covariance[1], nearest->covariance[2]}));
+  return rt.list({rt.keyword("name"), Value::object(rt.intern(nearest->object)),
+                  rt.keyword("position"), cx.sp[-2], rt.keyword("covariance"), cx.sp[-1]});
+}
+
+[[noreturn]] void manipulation_failed(Ctx& cx, const char* what, const ManipulationResult& r) {
+  fail(cx, "manipulation-failure", r.reason,
+       std::string(what) + " failed: " + reason_name(r.reason) +
+           (r.collided_with.empty() ? "" : " with " + r.collided_with));
+}
+
+Value manipulation(Ctx& cx, Value action) {
+  Projection& p = projection_of(cx);
+  const std::string_view type = symbol_name(prop(cx, action, "type"));
+  const Arm arm = arm_of(cx, action);
+  ManipulationResult r;
+  if (type == "grasp") {
+    Value object = prop(cx, action, "object");
+    const std::string name = query_of(cx, object);
+    Value data = call(cx, "designator-data", {call(cx, "current-desig", {object})});
+    Value position = call(cx, "getf", {data, cx.rt.keyword("position")});
+    if (position.is_nil()) simple_error(cx, "grasp: " + name + " has not been perceived");
+    const std::vector<double> e = numbers(cx, position, 2, 3, "a position (x y z)");
+    act_in_time(cx, p, [&](SimWorld& w) {
+      r = reach_and_grasp(w, arm, name, {e[0], e[1], e.size() > 2 ? e[2] : 0.0});
+    });
+    if (!r.ok()) manipulation_failed(cx, "grasping", r);
+  } else if (type == "lift") {
+    act_in_time(cx, p, [&](SimWorld& w) { r = lift(w, arm); });
+    if (!r.ok()) manipulation_failed(cx, "lifting", r);
+  } else if (type == "put-down") {
+    const std::vector<double> at =
+        numbers(cx, prop(cx, action, "position"), 2, 3, "a position (x y) on a table");
+    act_in_time(cx, p, [&](SimWorld& w) { r = put_down(w, arm, {at[0], at[1]}); });
+    if (!r.ok()) manipulation_failed(cx, "putting down", r);
+  } else {
+    type_error(cx, prop(cx, action, "type"), "a manipulation action type: grasp, lift or put-down");
+  }
+  return Value::object(cx.rt.sym.t);
+}
+
+// Before every top-level plan: the world as described, the seed's random source, and the
+// robot's belief about its pose matching where it really starts.
+Value reset_projection(Ctx& cx, const Value*, int) {
+  Projection& p = projection_of(cx);
+  p.world->reset(p.seed);
+  const Pose2 start = p.world->robot_pose();
+  call(cx, "%set-robot-pose", {number_list(cx.rt, {start.x, start.y, start.theta})});
+  return Value::nil();
+}
+
+}  // namespace
+
+void install_projection(Runtime& rt, const WorldSpec& world, uint64_t seed) {
+  auto* p = new Projection{world, seed, std::make_unique<SimWorld>(world, seed)};
+  rt.define_global(kProjectionSymbol, rt.make_foreign(&kProjectionClass, p));
+  plans::PlanRuntime& plans = plans::PlanRuntime::of(rt);
+  plans.register_process_module("navigation", navigation);
+  plans.register_process_module("perception", perception);
+  plans.register_process_module("manipulation", manipulation);
+  plans.run_header()["world"] = world.name;
+  plans.run_header()["seed"] = static_cast<int64_t>(seed);
+  Value reset = rt.define_native("%reset-projection", reset_projection, 0,
+                                 "Puts the projection world back as its file describes it.");
+  run_on_main_stack(rt, [&] {
+    rt.main().call(Value::object(rt.intern("add-run-start-hook")), {reset});
+  });
+}
+
+}  // namespace arplan::sim
