@@ -33,8 +33,10 @@
 (defun %composite-failure (failures)
   (make-condition 'composite-failure :failures failures))
 
-(define-condition navigation-failure (plan-failure) ())
-(define-condition perception-failure (plan-failure) ())
+(define-condition navigation-failure (plan-failure)
+  ((reason :initarg :reason :initform nil :reader failure-reason)))
+(define-condition perception-failure (plan-failure)
+  ((reason :initarg :reason :initform nil :reader failure-reason)))
 (define-condition manipulation-failure (plan-failure)
   ((reason :initarg :reason :initform nil :reader failure-reason)))
 
@@ -48,22 +50,25 @@ plan failure in the current task."
 
 ;; (with-failure-handling ((TYPE (VAR) HANDLER...) ...) BODY...): runs BODY; a failure of a
 ;; TYPE runs its HANDLER, in which (retry) runs BODY again and (return V) returns V. A handler
-;; that ends normally lets the failure go on.
+;; that ends normally lets the failure go on. As in CRAM, only the handlers see this return:
+;; a (return V) in BODY still leaves the block nil around the whole form (a dolist's, say).
 (defmacro with-failure-handling (clauses &body body)
-  (let ((again (gensym "retry")) (failure (gensym "failure")))
-    `(block nil
+  (let ((again (gensym "retry")) (failure (gensym "failure")) (done (gensym "wfh")))
+    `(block ,done
        (let ((,again (list nil)))
-         (loop
+         (%while t
            (catch ,again
-             (return
+             (return-from ,done
                (handler-case (progn ,@body)
                  ,@(mapcar (lambda (clause)
                              (let ((var (or (car (cadr clause)) (gensym "ignored"))))
                                `(,(car clause) (,failure)
-                                 (flet ((retry () (throw ,again nil)))
-                                   (let ((,var ,failure))
-                                     ,@(cddr clause)))
-                                 (error ,failure))))
+                                 (return-from ,done
+                                   (block nil
+                                     (flet ((retry () (throw ,again nil)))
+                                       (let ((,var ,failure))
+                                         ,@(cddr clause)))
+                                     (error ,failure))))))
                            clauses)))))))))
 
 ;; (with-retry-counters ((NAME N) ...) BODY...): in BODY, (do-retry NAME FORMS...) runs FORMS
