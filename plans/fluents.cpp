@@ -134,8 +134,8 @@ Value pulse_native(Ctx& cx, const Value* a, int) {
 // (%wait-for FLUENT TIMEOUT): FLUENT's value once it is non-nil, or nil when TIMEOUT (seconds,
 // or nil for none) passes first.
 Value wait_for(Ctx& cx, const Value* a, int) {
-  Value now = value_of(cx, a[0]);
-  if (now.truthy()) return now;
+  // The timeout is checked first, so a bad one is an error whether or not the fluent is
+  // already true.
   double timeout = -1;
   if (!a[1].is_nil()) {
     timeout = a[1].is_fixnum() ? static_cast<double>(a[1].as_fixnum())
@@ -144,6 +144,8 @@ Value wait_for(Ctx& cx, const Value* a, int) {
     if (!std::isfinite(timeout) || timeout < 0)
       type_error(cx, a[1], "a timeout: a number of seconds, at least 0");
   }
+  Value now = value_of(cx, a[0]);
+  if (now.truthy()) return now;
   Waiting waiting(cx, a[0]);
   Scheduler& s = PlanRuntime::of(cx.rt).scheduler();
   if (!waiting.can_change() && timeout < 0)

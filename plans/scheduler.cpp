@@ -93,6 +93,7 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
   running_ = true;
   std::exception_ptr fatal;
   bool deadlocked = false;
+  std::string deadlock;
   Task* root = nullptr;
   try {
     root = make_task(cx, nullptr, name, thunk, code);
@@ -115,6 +116,7 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
         // Nothing can run and no time can pass: every task waits for something that no
         // task will do. The plan fails; its tasks evaporate, running their cleanups.
         deadlocked = true;
+        deadlock = deadlock_report(cx);
         evaporate(root);
       } else {
         break;  // even the evaporation waits for nothing that will happen
@@ -129,11 +131,28 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
     if (fatal) std::rethrow_exception(fatal);
     simple_error(cx, "the plan's tasks wait for each other and cannot even evaporate");
   }
-  if (deadlocked)
-    simple_error(cx, "deadlock at t=" + std::to_string(now_) +
-                         " s: every remaining task waits for a fluent that no task will change");
+  if (deadlocked) simple_error(cx, deadlock);
   if (root->status == TaskStatus::Failed) throw_condition(cx, root->error);
   return root->result;
+}
+
+std::string Scheduler::deadlock_report(Ctx& cx) {
+  // The stuck tasks are the waiting ones with no child still running: their parents only
+  // wait for them.
+  std::vector<Task*> stuck;
+  for (const auto& t : tasks_) {
+    if (has_ended(t->status)) continue;
+    bool waits_for_child = false;
+    for (Task* c : t->children) waits_for_child |= !has_ended(c->status);
+    if (!waits_for_child) stuck.push_back(t.get());
+  }
+  std::string text = "deadlock at t=" + std::to_string(now_) +
+                     " s: every remaining task waits for something no task will do; waiting:";
+  constexpr size_t kNamed = 5;
+  for (size_t i = 0; i < stuck.size() && i < kNamed; ++i)
+    text += (i ? ", " : " ") + TraceRecorder::sexp(cx, stuck[i]->path);
+  if (stuck.size() > kNamed) text += " and " + std::to_string(stuck.size() - kNamed) + " more";
+  return text;
 }
 
 Task* Scheduler::spawn(Ctx& cx, Value name, Value thunk, Value code) {

@@ -10,6 +10,7 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "plans/code_tree.hpp"
@@ -66,6 +67,7 @@ class Scheduler {
   void set_status(Task* t, TaskStatus s);
   void record_end(Ctx& cx, Task* t);
   void tear_down();
+  std::string deadlock_report(Ctx& cx);  // the error a deadlock ends the run with
 
   Runtime& rt_;
   TraceRecorder& recorder_;
