@@ -77,7 +77,10 @@ Value current_task_path(Ctx& cx, const Value*, int) {
 Value sim_time(Ctx& cx, const Value*, int) { return cx.rt.make_float(plan_time(cx)); }
 
 Value wait_duration(Ctx& cx, const Value* a, int) {
-  advance_time(cx, number_of(cx, a[0]));
+  const double seconds = number_of(cx, a[0]);
+  if (!std::isfinite(seconds) || seconds < 0)
+    type_error(cx, a[0], "a duration: a finite number of seconds, at least 0");
+  advance_time(cx, seconds);
   return Value::nil();
 }
 
