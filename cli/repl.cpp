@@ -13,6 +13,9 @@
 #include <iostream>
 #include <string>
 
+#include "plans/plan_runtime.hpp"
+#include "plans/task_report.hpp"
+
 namespace arplan::cli {
 
 namespace {
@@ -54,8 +57,10 @@ constexpr const char* kHelp = R"(Type Lisp forms; input continues until the pare
   :help         this text
   :load FILE    load a file of Lisp forms
   :time EXPR    evaluate EXPR and print how long it took
+  :tasks        the task tree of the last top-level plan run
   :quit         leave (Ctrl-D too)
 Tab completes symbol names; Ctrl-C interrupts a running evaluation.
+To project plans: (use-world "examples/worlds/kitchen.rpl"), then call a top-level plan.
 )";
 
 void evaluate(Interpreter& lisp, const std::string& code, bool timed) {
@@ -99,6 +104,12 @@ bool run_command(Interpreter& lisp, const std::string& line) {
     }
   } else if (command == ":time") {
     evaluate(lisp, arg, true);
+  } else if (command == ":tasks") {
+    const plans::Trace& trace = plans::PlanRuntime::of(lisp.runtime()).live_trace();
+    if (trace.events.empty())
+      std::cout << "no top-level plan has run yet\n";
+    else
+      std::cout << plans::format_task_table(trace);
   } else {
     std::cerr << "unknown command " << command << " (try :help)\n";
   }

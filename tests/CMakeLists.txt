@@ -1,7 +1,7 @@
 # Tests mirror the layers. Each subfolder registers its own executables with ctest.
 set(test_dirs runtime stdlib reader prolog plans cli conformance)
 if(ARPLAN_BUILD_SIM)
-  list(APPEND test_dirs sim)
+  list(APPEND test_dirs sim golden)
 endif()
 foreach(dir ${test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

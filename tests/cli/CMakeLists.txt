@@ -26,3 +26,10 @@ if(ARPLAN_BUILD_SIM)
                    ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl)
   set_tests_properties(cli.sim_commands PROPERTIES PASS_REGULAR_EXPRESSION "all rpl sim checks passed")
 endif()
+
+if(ARPLAN_BUILD_SIM)
+  add_test(NAME cli.plan_commands
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_commands.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.plan_commands PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl plan command checks passed")
+endif()

@@ -11,6 +11,7 @@ add_executable(sim_tests
   scenario_test.cpp
   sweep_test.cpp
   sim_command_test.cpp
+  projection_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE arplan_sim GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

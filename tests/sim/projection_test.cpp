@@ -1,0 +1,103 @@
+// Projection end to end: the plan library's pick-two-cups against the simulator's process
+// modules. The same seed gives the same trace byte for byte, across runs and interpreters,
+// for 20 seeds; different seeds give different perception noise; the plan succeeds and takes
+// about the paper's 48 s; failures come back as plan failures with the sim's reason.
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "plans/plan_runtime.hpp"
+#include "plans/plans.hpp"
+#include "plans/trace_io.hpp"
+#include "reasoning/prolog/prolog.hpp"
+#include "runtime/interpreter.hpp"
+#include "sim/projection.hpp"
+#include "sim_test_worlds.hpp"
+
+namespace arplan::sim {
+namespace {
+
+constexpr const char* kPickTwoCups = R"(
+(def-top-level-plan pick-two-cups ()
+  (let ((cup-1 (perceive (an object (type cup) (name cup-1))))
+        (cup-2 (perceive (an object (type cup) (name cup-2)))))
+    (achieve `(entity-picked-up ,cup-1))
+    (achieve `(entity-picked-up ,cup-2))))
+)";
+
+class Projector {
+ public:
+  explicit Projector(uint64_t seed) {
+    install_prolog(lisp.runtime());
+    install_plans(lisp.runtime());
+    install_projection(lisp.runtime(), testing::kitchen(), seed);
+    lisp.eval(kPickTwoCups, "pick-two-cups.rpl");
+  }
+  // Runs the plan and returns its trace as JSON Lines.
+  std::string run(const std::string& plan = "(pick-two-cups)") {
+    lisp.eval(plan);
+    return plans::trace_to_jsonl(plans::PlanRuntime::of(lisp.runtime()).live_trace());
+  }
+  double duration() { return plans::PlanRuntime::of(lisp.runtime()).scheduler().now(); }
+  Interpreter lisp;
+};
+
+TEST(Projection, TheSameSeedGivesTheSameTraceByteForByteForTwentySeeds) {
+  std::set<std::string> distinct;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    Projector a(seed), b(seed);
+    const std::string first = a.run();
+    EXPECT_EQ(first, a.run()) << "seed " << seed << ": a second run in the same interpreter";
+    EXPECT_EQ(first, b.run()) << "seed " << seed << ": a run in another interpreter";
+    distinct.insert(first.substr(first.find('\n')));  // the events, without the header's seed
+  }
+  EXPECT_EQ(distinct.size(), 20u) << "perception noise should differ from seed to seed";
+}
+
+TEST(Projection, PickTwoCupsSucceedsInAboutTheTimeThePaperReports) {
+  int succeeded = 0;
+  for (uint64_t seed = 1; seed <= 10; ++seed) {
+    Projector p(seed);
+    try {
+      p.run();
+      ++succeeded;
+      EXPECT_NEAR(p.duration(), 48.0, 4.0) << "seed " << seed;
+    } catch (const Error& e) {
+      ADD_FAILURE() << "seed " << seed << ": " << e.what();
+    }
+  }
+  EXPECT_EQ(succeeded, 10);
+}
+
+TEST(Projection, TheTraceRecordsGoalsBeliefsLocationsAndWorldEvents) {
+  Projector p(1);
+  p.run();
+  auto count = [&](const std::string& query) {
+    return p.lisp.to_integer(p.lisp.eval("(length (force-ll (prolog '" + query + ")))"));
+  };
+  EXPECT_EQ(count("(task-goal ?t (achieve (entity-picked-up ?o)))"), 2);
+  EXPECT_EQ(count("(and (task-goal ?t (achieve (entity-picked-up ?o))) (task-outcome ?t :succeeded))"), 2);
+  EXPECT_EQ(count("(occurs (grasp-succeeded ?o ?arm) ?t)"), 2);
+  EXPECT_EQ(count("(occurs (grasp-succeeded cup-1 left) ?t)"), 1);
+  EXPECT_EQ(count("(occurs (grasp-succeeded cup-2 right) ?t)"), 1);
+  EXPECT_EQ(count("(belief cup-1 ?p ?c)"), 1);
+  EXPECT_GE(count("(occurs (location-changed ?who ?pose) ?t)"), 2);
+  EXPECT_EQ(count("(and (task-name ?t (at-location ?l)) (task-location ?t ?pose))"), 2);
+  EXPECT_EQ(count("(designator-solution ?d :location ?desc ?pose)"), 2);
+}
+
+TEST(Projection, ProcessModuleFailuresArePlanFailuresWithTheSimsReason) {
+  Projector p(1);
+  EXPECT_THROW(p.run("(top-level (perceive (an object (type cup) (name cup-9))))"), Error);
+  const std::string reason = p.lisp.print(p.lisp.eval(
+      "(handler-case (top-level (achieve '(robot-at (0.0 0.4 1.5708))))"
+      "  (navigation-failure (f) (failure-reason f)))"));
+  EXPECT_EQ(reason, "blocked");
+  const std::string bad = p.lisp.print(p.lisp.eval(
+      "(handler-case (top-level (pm-execute 'navigation (an action (type navigate) (goal-pose '(0 0)))))"
+      "  (error (e) (format nil \"~a\" e)))"), false);
+  EXPECT_NE(bad.find("goal pose"), std::string::npos) << bad;
+}
+
+}  // namespace
+}  // namespace arplan::sim
