@@ -1,12 +1,14 @@
 ;;; Plan forms (CRAM's names). Each child form runs as its own task, named by its place in the
 ;;; form, e.g. (par 0), so task paths stay the same from one run of a plan to the next.
 
-;; The trace's and the task paths' view of plan data: designators by their name (or desig-ID),
-;; fluents by theirs; everything else as it is.
+;; The trace's and the task paths' view of plan data: a designator by its name, or else by its
+;; description, e.g. (a location (to reach) (object cup-1)); fluents by their names; everything
+;; else as it is. Nothing in it depends on creation order, so paths are stable between runs.
 (defun %trace-form (x)
   (cond ((and (fboundp 'designator-p) (designator-p x))
          (or (desig-prop-value x 'name)
-             (intern (format nil "desig-~d" (designator-id x)))))
+             (list* (if (eq (designator-class x) 'object) 'an 'a) (designator-class x)
+                    (%trace-form (designator-description x)))))
         ((fluent-p x) (or (fluent-name x) 'fluent))
         ((consp x) (let ((out nil) (p x))
                      (loop while (consp p) do (push (%trace-form (car p)) out) (setq p (cdr p)))
@@ -87,15 +89,32 @@ only once the step tagged A has ended. Steps are tagged with (:tag NAME FORMS...
                     ',(mapcar (lambda (b) `(progn ,@b)) bodies)
                     ',orders)))
 
+(defvar *run-start-hooks* nil
+  "Functions called with no arguments before each top-level plan runs, in the order they were
+added: hosts reset their world here, the plan layer its designator ids.")
+
+(defun add-run-start-hook (fn)
+  (unless (member fn *run-start-hooks*)
+    (setq *run-start-hooks* (append *run-start-hooks* (list fn))))
+  fn)
+
+(defun %run-top-level (name thunk code)
+  (when (current-task) (error "a top-level plan cannot start while another one runs"))
+  (dolist (hook *run-start-hooks*) (funcall hook))
+  (%top-level name thunk code))
+
 (defmacro top-level (&body body)
   "Runs BODY as the root task of a new run and returns its value (or signals its failure)."
-  `(%top-level '(top-level anonymous) (lambda () ,@body) '(progn ,@body)))
+  `(%run-top-level '(top-level anonymous) (lambda () ,@body) '(progn ,@body)))
+
+(defvar *top-level-plans* nil "The top-level plans defined so far, the latest last.")
 
 (defmacro def-top-level-plan (name lambda-list &body body)
   "Defines NAME as a top-level plan: calling it runs BODY as the root task (top-level NAME)."
   `(progn
      (defun ,name ,lambda-list
-       (%top-level '(top-level ,name) (lambda () ,@body) '(progn ,@body)))
+       (%run-top-level '(top-level ,name) (lambda () ,@body) '(progn ,@body)))
+     (setq *top-level-plans* (append (remove ',name *top-level-plans*) (list ',name)))
      ',name))
 
 (defmacro def-plan (name lambda-list &body body)
