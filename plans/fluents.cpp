@@ -58,14 +58,20 @@ Value value_of(Ctx& cx, Value v) {
   return cx.call(f->fn, base, static_cast<int>(f->inputs.size()));
 }
 
+// The leaves under v, in the order a depth-first walk meets them. Iterative: a network may be
+// nested deeper than the C stack would allow (whenever walks it before any value is read).
 void collect_leaves(Value v, std::vector<Fluent*>& out) {
-  Fluent* f = fluent_of(v);
-  if (!f) return;
-  if (f->fn.is_nil()) {
-    if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
-    return;
+  std::vector<Value> pending{v};
+  while (!pending.empty()) {
+    Fluent* f = fluent_of(pending.back());
+    pending.pop_back();
+    if (!f) continue;
+    if (f->fn.is_nil()) {
+      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
+      continue;
+    }
+    pending.insert(pending.end(), f->inputs.rbegin(), f->inputs.rend());
   }
-  for (Value input : f->inputs) collect_leaves(input, out);
 }
 
 uint64_t pulses_of(Value v) {
