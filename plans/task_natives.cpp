@@ -137,6 +137,10 @@ Value task_tree(Ctx& cx, const Value*, int) {
   return list;
 }
 
+Value scheduler_steps(Ctx& cx, const Value*, int) {
+  return Value::fixnum(static_cast<int64_t>(plans_of(cx).scheduler().steps()));
+}
+
 }  // namespace
 
 void install_task_natives(Runtime& rt) {
@@ -167,6 +171,8 @@ void install_task_natives(Runtime& rt) {
                    "one, else what it ran in the last run.");
   rt.define_native("clear-code-replacements", clear_code_replacements, 0,
                    "Forgets every replace-task-code.");
+  rt.define_native("%scheduler-steps", scheduler_steps, 0,
+                   "Tasks resumed so far in this run, for benchmarks and tests.");
   rt.define_native("task-tree", task_tree, 0,
                    "The last run's tasks as ((PATH . STATUS) ...), in creation order.");
 }

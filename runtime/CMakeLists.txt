@@ -12,6 +12,7 @@ add_library(arplan_runtime STATIC
   printer.cpp
   reader.cpp
   runtime.cpp
+  stack_regions.cpp
 )
 target_include_directories(arplan_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(arplan_runtime PUBLIC Boost::context)

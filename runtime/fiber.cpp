@@ -40,16 +40,15 @@ size_t usable_depth(size_t stack_bytes) {
   return stack_bytes - margin - std::min<size_t>(64 << 10, stack_bytes / 8);
 }
 
-// A Boost.Context stack allocator: reserve, guard, commit on touch.
+// A Boost.Context stack allocator: a guarded region from the runtime's pool (reserved, and
+// committed on touch), given back when the fiber ends.
 struct ReservedStack {
+  Runtime* rt;
   size_t bytes;
   mutable char* usable = nullptr;  // lowest usable address, above the guard page
   ctx::stack_context allocate() const {
     size_t guard = page_size();
-    void* base = mmap(nullptr, bytes + guard, PROT_READ | PROT_WRITE,
-                      MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_STACK, -1, 0);
-    if (base == MAP_FAILED) throw std::bad_alloc();
-    mprotect(base, guard, PROT_NONE);
+    void* base = rt->stack_regions.take(bytes + guard, true);
     usable = static_cast<char*>(base) + guard;
     ctx::stack_context sc;
     sc.size = bytes + guard;
@@ -57,7 +56,7 @@ struct ReservedStack {
     return sc;
   }
   void deallocate(ctx::stack_context& sc) const {
-    munmap(static_cast<char*>(sc.sp) - sc.size, sc.size);
+    rt->stack_regions.give(static_cast<char*>(sc.sp) - sc.size, sc.size, true);
   }
 };
 
@@ -82,7 +81,7 @@ struct SanitizerSwitch {
 
 struct Fiber::State {
   State(Runtime& rt, Body b, FiberStackSize size)
-      : cx(rt, size.value_stack_slots), body(std::move(b)), stack{size.c_stack_bytes} {}
+      : cx(rt, size.value_stack_slots), body(std::move(b)), stack{&rt, size.c_stack_bytes} {}
   Ctx cx;
   Body body;
   ReservedStack stack;
@@ -174,7 +173,8 @@ void Fiber::yield(Ctx& cx) {
 namespace {
 struct MainStack {
   static constexpr size_t kBytes = size_t{4} << 30;
-  ReservedStack stack{kBytes};
+  explicit MainStack(Runtime& rt) : stack{&rt, kBytes} {}
+  ReservedStack stack;
   ctx::fiber self;
   ctx::fiber caller;
   const std::function<void()>* job = nullptr;
@@ -210,7 +210,7 @@ void run_on_main_stack(Runtime& rt, const std::function<void()>& fn) {
 namespace {
 MainStack& main_stack_of(Runtime& rt) {
   if (rt.main_stack_state) return *static_cast<MainStack*>(rt.main_stack_state.get());
-  auto owned = std::shared_ptr<MainStack>(new MainStack());
+  auto owned = std::make_shared<MainStack>(rt);
   MainStack* ms = owned.get();
   rt.main_stack_state = owned;
   Ctx* main_cx = &rt.main();

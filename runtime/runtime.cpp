@@ -2,7 +2,6 @@
 // types, and the per-context value stacks (reserved with mmap and committed lazily).
 #include "runtime/runtime.hpp"
 
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <iostream>
@@ -20,11 +19,7 @@ std::string to_string(const SourcePos& p) {
 // --- Ctx
 
 Ctx::Ctx(Runtime& runtime, size_t stack_slots) : rt(runtime) {
-  size_t bytes = stack_slots * sizeof(Value);
-  void* mem = mmap(nullptr, bytes, PROT_READ | PROT_WRITE,
-                   MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
-  if (mem == MAP_FAILED) throw std::bad_alloc();
-  stack_base = static_cast<Value*>(mem);
+  stack_base = static_cast<Value*>(rt.stack_regions.take(stack_slots * sizeof(Value), false));
   stack_limit = stack_base + stack_slots;
   sp = stack_base;
   rt.link(this);
@@ -32,7 +27,8 @@ Ctx::Ctx(Runtime& runtime, size_t stack_slots) : rt(runtime) {
 
 Ctx::~Ctx() {
   rt.unlink(this);
-  munmap(stack_base, static_cast<size_t>(stack_limit - stack_base) * sizeof(Value));
+  rt.stack_regions.give(stack_base, static_cast<size_t>(stack_limit - stack_base) * sizeof(Value),
+                        false);
 }
 
 Value Ctx::symbol_value(Symbol* s) const {

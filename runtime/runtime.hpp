@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "runtime/heap.hpp"
+#include "runtime/stack_regions.hpp"
 #include "runtime/value.hpp"
 
 namespace arplan {
@@ -229,9 +230,9 @@ class Runtime {
 
   Symbols sym{};
   uint64_t gensym_counter = 0;
-  std::shared_ptr<void> main_stack_state;
-  void* host = nullptr;  // the embedding Interpreter, if any  // fiber.cpp: the large stack
-                         // evaluation runs on
+  std::shared_ptr<void> main_stack_state;  // fiber.cpp: the large stack evaluation runs on
+  void* host = nullptr;                    // the embedding Interpreter, if any
+  StackRegions stack_regions;              // outlives the heap, whose finalizers end contexts
 
  private:
   void mark_roots(Marker& m);

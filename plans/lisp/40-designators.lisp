@@ -172,6 +172,14 @@ and returned."
 (defvar *designator-resolution-hook* nil
   "When non-nil, a function called with (designator solution) for every solution computed.")
 
+;; The plan layer's own observer (50-goals.lisp records solutions in the trace), kept apart
+;; from the user's hook so that neither replaces the other.
+(defvar *designator-solution-recorder* nil)
+
+(defun %designator-solved (d solution)
+  (when *designator-solution-recorder* (funcall *designator-solution-recorder* d solution))
+  (when *designator-resolution-hook* (funcall *designator-resolution-hook* d solution)))
+
 (defun register-designator-resolver (class name function &key (priority 0))
   "Registers FUNCTION, which takes a designator of CLASS and returns a list of solutions (nil
 when it does not apply), as resolver NAME. A resolver of the same class and name is replaced
@@ -242,8 +250,7 @@ and keeps its place in the registration order. Returns NAME."
                  (equate d successor)
                  (%settle successor next next-source resolved next-left next-resolvers)
                  successor))))))
-  (when *designator-resolution-hook*
-    (funcall *designator-resolution-hook* d solution))
+  (%designator-solved d solution)
   solution)
 
 (defun resolved-p (d)
@@ -260,8 +267,7 @@ when there is none."
         ((and (eq (designator-class d) 'object) (designator-data d))
          (setf (designator-solution d) (designator-data d)
                (designator-solution-source d) :data)
-         (when *designator-resolution-hook*
-           (funcall *designator-resolution-hook* d (designator-data d)))
+         (%designator-solved d (designator-data d))
          (designator-data d))
         (t (multiple-value-bind (solution source left resolvers found)
                (%next-solution d nil nil

@@ -5,7 +5,7 @@
 (add-run-start-hook #'reset-designator-ids)
 
 ;;; Every designator solution computed during a run is recorded.
-(setq *designator-resolution-hook*
+(setq *designator-solution-recorder*
       (lambda (designator solution)
         (when (current-task)
           (%trace-event 'designator
