@@ -9,16 +9,6 @@ namespace arplan::plans {
 
 namespace {
 
-// A child's failure as the parent sees it: plan failures cross task boundaries as they are;
-// any other Lisp error becomes a task-error (a plan failure) that names the failed task.
-[[noreturn]] void signal_failure_of(Ctx& cx, Task* child) {
-  Value e = child->error;
-  Value kind = e.is(Type::Condition) ? e.as<Condition>()->kind : Value::nil();
-  if (!cx.rt.subtype_of(kind, Value::object(cx.rt.intern("plan-failure"))))
-    e = cx.call(Value::object(cx.rt.intern("%task-error")), {e, child->path});
-  throw_condition(cx, e);
-}
-
 [[noreturn]] void signal_composite_failure(Ctx& cx, const std::vector<Task*>& children) {
   StackMark mark(cx);
   Value errors = Value::nil();
@@ -96,6 +86,14 @@ class Join {
 };
 
 }  // namespace
+
+void signal_failure_of(Ctx& cx, Task* task) {
+  Value e = task->error;
+  Value kind = e.is(Type::Condition) ? e.as<Condition>()->kind : Value::nil();
+  if (!cx.rt.subtype_of(kind, Value::object(cx.rt.intern("plan-failure"))))
+    e = cx.call(Value::object(cx.rt.intern("%task-error")), {e, task->path});
+  throw_condition(cx, e);
+}
 
 Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& children,
                    const std::vector<std::pair<size_t, size_t>>& orders) {

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "plans/task.hpp"
 #include "runtime/runtime.hpp"
 
 namespace arplan::plans {
@@ -22,6 +23,11 @@ struct ChildSpec {
   Value thunk;  // what it runs
   Value code;   // the form, for the code tree
 };
+
+// Signals a failed task's failure as those outside it see it: plan failures cross task
+// boundaries as they are; any other Lisp error becomes a task-error (a plan failure) that
+// keeps it and names the failed task.
+[[noreturn]] void signal_failure_of(Ctx& cx, Task* task);
 
 // Runs `children` as sub-tasks of the current task and returns the parent's value: the last
 // child's (Seq), the list of all children's (Par), or the deciding child's (the others).

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <exception>
 
+#include "plans/control.hpp"
 #include "runtime/errors.hpp"
 
 namespace arplan::plans {
@@ -132,7 +133,7 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
     simple_error(cx, "the plan's tasks wait for each other and cannot even evaporate");
   }
   if (deadlocked) simple_error(cx, deadlock);
-  if (root->status == TaskStatus::Failed) throw_condition(cx, root->error);
+  if (root->status == TaskStatus::Failed) signal_failure_of(cx, root);
   return root->result;
 }
 

@@ -1,5 +1,9 @@
 #include "plans/trace_recorder.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
 #include "runtime/printer.hpp"
 
 namespace arplan::plans {
@@ -9,9 +13,27 @@ void TraceRecorder::clear(std::map<std::string, TraceValue> header) {
   trace_.events.clear();
 }
 
+namespace {
+
+// A float as the trace file holds it (6 decimals) and reads it back, so that a live trace and
+// the same trace saved and loaded answer every query alike.
+double as_saved(double x) {
+  if (!std::isfinite(x)) return x;
+  char text[64];
+  std::snprintf(text, sizeof text, "%.6f", x);
+  return std::strtod(text, nullptr);
+}
+
+}  // namespace
+
 void TraceRecorder::record(double time, std::string kind,
                            std::map<std::string, TraceValue> fields) {
-  trace_.events.push_back(TraceEvent{time, std::move(kind), std::move(fields)});
+  for (auto& [key, value] : fields) {
+    if (double* d = std::get_if<double>(&value)) *d = as_saved(*d);
+    if (auto* xs = std::get_if<std::vector<double>>(&value))
+      for (double& x : *xs) x = as_saved(x);
+  }
+  trace_.events.push_back(TraceEvent{as_saved(time), std::move(kind), std::move(fields)});
 }
 
 std::string TraceRecorder::sexp(Ctx& cx, Value v) {

@@ -98,7 +98,7 @@
   "(perceive OBJECT-DESIGNATOR): finds the object and returns a designator bound to the belief.")
 
 ;;; The robot's belief about where its base is, kept up to date by navigation.
-(defvar *robot-pose* (make-fluent :name 'robot-pose :value nil))
+(defvar *robot-pose* (make-fluent :name 'robot-pose :value nil :traced t))
 
 (defun %set-robot-pose (pose) (setf (value *robot-pose*) pose))
 

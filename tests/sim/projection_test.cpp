@@ -86,6 +86,32 @@ TEST(Projection, TheTraceRecordsGoalsBeliefsLocationsAndWorldEvents) {
   EXPECT_EQ(count("(designator-solution ?d :location ?desc ?pose)"), 2);
 }
 
+TEST(Projection, TracePredicatesAnswerTheSameOnTheLiveRunAndOnItsSavedFile) {
+  Projector p(3);
+  p.run();
+  const std::vector<std::string> queries = {
+      "(and (task-goal ?t ?g) (task-outcome ?t ?o) (task-started-at ?t ?s) (task-ended-at ?t ?e))",
+      "(and (task-path ?t ?p) (subtask ?p2 ?t) (task-name ?t ?n))",
+      "(subtask+ 1 ?d)",
+      "(occurs ?event ?time)",
+      "(and (task-goal ?t (achieve (entity-picked-up ?o ?arm))) (subtask+ ?t ?a) (task-location ?a ?pose))",
+      "(belief-at ?o ?p ?c ?t)",
+      "(holds (task-status 4 ?s) (at 10.0))",
+      "(holds (fluent-value robot-pose ?v) (at 30.0))",
+      "(designator-solution ?d ?class ?description ?solution)"};
+  auto answers = [&](const std::string& q) {
+    return p.lisp.print(p.lisp.eval("(force-ll (prolog '" + q + "))"));
+  };
+  std::vector<std::string> live;
+  for (const std::string& q : queries) live.push_back(answers(q));
+  plans::PlanRuntime& plans = plans::PlanRuntime::of(p.lisp.runtime());
+  plans.use_loaded_trace(plans::trace_from_jsonl(plans::trace_to_jsonl(plans.live_trace()), "saved"));
+  for (size_t i = 0; i < queries.size(); ++i) {
+    EXPECT_EQ(live[i], answers(queries[i])) << queries[i];
+    EXPECT_NE(live[i], "nil") << queries[i] << " has no answers to compare";
+  }
+}
+
 TEST(Projection, ProcessModuleFailuresArePlanFailuresWithTheSimsReason) {
   Projector p(1);
   EXPECT_THROW(p.run("(top-level (perceive (an object (type cup) (name cup-9))))"), Error);
