@@ -5,7 +5,6 @@
 #include "plans/plan_runtime.hpp"
 #include "plans/trace_predicates.hpp"
 #include "runtime/eval.hpp"
-#include "runtime/fiber.hpp"
 
 namespace arplan {
 
@@ -14,9 +13,11 @@ void install_plans(Runtime& rt) {
   plans::install_fluent_natives(rt);
   plans::PlanRuntime& plans = plans::PlanRuntime::of(rt);
   plans::install_trace_predicates(rt, [&plans] { return plans.current_trace(); });
-  run_on_main_stack(rt, [&] {
+  // The Lisp half loads when a program first needs it: rpl -e and scripts that never touch
+  // the plan layer start as fast as without it.
+  rt.defer_library([](Ctx& cx) {
     for (const plans::LispSource* s = plans::kPlanLispSources; s->name; ++s)
-      eval_source(rt.main(), s->text, s->name);
+      eval_source(cx, s->text, s->name);
   });
 }
 

@@ -106,6 +106,7 @@ Node* Analyzer::analyze_symbol(Value form) {
   if (s->is_keyword() || s == rt_.sym.t) return constant(form);
   VarAccess access;
   if (lookup(form, &access)) return variable_ref(access);
+  if (s->value.is_unbound()) rt_.load_deferred(cx_);
   if (s->is_constant() && !s->value.is_unbound()) return constant(s->value);
   auto* n = make<GlobalRefNode>();
   n->symbol = s;
@@ -150,6 +151,7 @@ Node* Analyzer::analyze_compound(Value form) {
     VarAccess ignored;
     bool lexical = lookup(op, &ignored) != nullptr;
     if (!lexical && s->special_form) return analyze_special(s->special_form, form);
+    if (!lexical && s->value.is_unbound() && !is_function(s->macro)) rt_.load_deferred(cx_);
     if (!lexical && is_function(s->macro)) {
       Value expansion = cx_.call(s->macro, {form});
       keep(expansion);

@@ -80,6 +80,7 @@ Value apply_function(Ctx& cx, Value* base, int nargs, const SourcePos* site) {
     if (f.is(Type::Symbol)) {  // a function designator, as (funcall 'car x) passes
       Symbol* s = f.as<Symbol>();
       base[0] = cx.symbol_value(s);
+      if (!is_function(base[0]) && cx.rt.load_deferred(cx)) base[0] = cx.symbol_value(s);
       if (!is_function(base[0])) undefined_function(cx, s, site ? *site : SourcePos{});
       return apply_function(cx, base, nargs, site);
     }

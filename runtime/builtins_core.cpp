@@ -66,12 +66,14 @@ Value native_macro_function(Ctx& cx, const Value* args, int) {
 }
 
 Value native_defmacro(Ctx& cx, const Value* args, int) {
+  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
   Symbol* s = as_symbol(cx, args[0]);
   s->macro = args[1];
   return args[0];
 }
 
 Value native_defun(Ctx& cx, const Value* args, int) {
+  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
   Symbol* s = as_symbol(cx, args[0]);
   if (s->is_constant()) simple_error(cx, "defun: cannot redefine the constant " + s->name);
   s->value = args[1];
@@ -84,6 +86,7 @@ Value native_proclaim_special(Ctx& cx, const Value* args, int) {
 }
 
 Value native_defparameter(Ctx& cx, const Value* args, int) {
+  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
   Symbol* s = as_symbol(cx, args[0]);
   if (s->is_constant()) simple_error(cx, "cannot redefine the constant " + s->name);
   s->flags |= Symbol::kSpecial;
@@ -216,6 +219,7 @@ Value native_warn(Ctx& cx, const Value* args, int nargs) {
 }
 
 Value native_define_condition_type(Ctx& cx, const Value* args, int) {
+  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
   Symbol* name = as_symbol(cx, args[0]);
   std::vector<Symbol*> parents;
   for (Value p = args[1]; p.is_cons(); p = cdr(p)) {

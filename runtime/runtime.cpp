@@ -182,6 +182,13 @@ Runtime::Runtime(Limits lim) : limits(lim), output(&std::cout), errors(&std::cer
   install_evaluator(*this);
 }
 
+bool Runtime::load_deferred_now(Ctx& cx) {
+  std::vector<std::function<void(Ctx&)>> pending;
+  pending.swap(deferred_);  // taken first: the library's own definitions must not recurse
+  for (auto& load : pending) load(cx);
+  return true;
+}
+
 Runtime::~Runtime() {
   main_stack_state.reset();
   main_.reset();

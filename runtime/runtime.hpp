@@ -11,6 +11,7 @@
 #include <csignal>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <initializer_list>
 #include <iosfwd>
 #include <memory>
@@ -188,6 +189,14 @@ class Runtime {
   // heap-exhausted rather than trying.
   void reserve(Ctx& cx, size_t bytes);
 
+  // --- libraries loaded on first need
+  // `load` runs the first time code needs a global the runtime lacks (the analyser meets an
+  // unbound symbol, or a function is called through one) or defines a global that might clash
+  // with the library's, so programs that never need the library never pay for loading it.
+  void defer_library(std::function<void(Ctx&)> load) { deferred_.push_back(std::move(load)); }
+  // Loads what is deferred; false when nothing was.
+  bool load_deferred(Ctx& cx) { return !deferred_.empty() && load_deferred_now(cx); }
+
   // --- garbage collection
   Heap& heap() { return heap_; }
   void collect(Ctx& cx);
@@ -248,6 +257,8 @@ class Runtime {
   std::unordered_map<Symbol*, std::vector<Symbol*>> condition_parents_;
   Ctx* live_ = nullptr;
   std::unique_ptr<Ctx> main_;
+  std::vector<std::function<void(Ctx&)>> deferred_;
+  bool load_deferred_now(Ctx& cx);
 };
 
 // --- typed access for natives; each throws a Lisp type-error naming what was expected.
