@@ -32,13 +32,10 @@ double seconds_since(Clock::time_point t) {
 
 const char* verdict(bool met) { return met ? "met" : "NOT met"; }
 
-constexpr const char* kPickTwoCups = R"(
-(def-top-level-plan pick-two-cups ()
-  (let ((cup-1 (perceive (an object (type cup) (name cup-1))))
-        (cup-2 (perceive (an object (type cup) (name cup-2)))))
-    (achieve `(entity-picked-up ,cup-1))
-    (achieve `(entity-picked-up ,cup-2))))
-)";
+// The paper's default plan, as shipped.
+std::string pick_two_cups_file() {
+  return std::string(ARPLAN_SOURCE_DIR) + "/examples/pick-two-cups.rpl";
+}
 
 struct Lisp {
   Lisp() {
@@ -51,7 +48,7 @@ struct Lisp {
 void projection_speed(const sim::WorldSpec& world) {
   Lisp l;
   sim::install_projection(l.lisp.runtime(), world, 1);
-  l.lisp.eval(kPickTwoCups);
+  l.lisp.load_file(pick_two_cups_file());
   l.lisp.eval("(pick-two-cups)");  // warm up: first calls analyse the library's functions
   const int runs = 200;
   auto t0 = Clock::now();

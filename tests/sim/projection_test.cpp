@@ -17,13 +17,10 @@
 namespace arplan::sim {
 namespace {
 
-constexpr const char* kPickTwoCups = R"(
-(def-top-level-plan pick-two-cups ()
-  (let ((cup-1 (perceive (an object (type cup) (name cup-1))))
-        (cup-2 (perceive (an object (type cup) (name cup-2)))))
-    (achieve `(entity-picked-up ,cup-1))
-    (achieve `(entity-picked-up ,cup-2))))
-)";
+// The paper's default plan, as shipped.
+std::string pick_two_cups_file() {
+  return std::string(ARPLAN_SOURCE_DIR) + "/examples/pick-two-cups.rpl";
+}
 
 class Projector {
  public:
@@ -31,7 +28,7 @@ class Projector {
     install_prolog(lisp.runtime());
     install_plans(lisp.runtime());
     install_projection(lisp.runtime(), testing::kitchen(), seed);
-    lisp.eval(kPickTwoCups, "pick-two-cups.rpl");
+    lisp.load_file(pick_two_cups_file());
   }
   // Runs the plan and returns its trace as JSON Lines.
   std::string run(const std::string& plan = "(pick-two-cups)") {
