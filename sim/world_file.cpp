@@ -12,7 +12,8 @@
 namespace arplan::sim {
 
 WorldFileError::WorldFileError(const std::string& f, int l, int c, const std::string& m)
-    : std::runtime_error(f + ":" + std::to_string(l) + ":" + std::to_string(c) + ": " + m),
+    : std::runtime_error(l > 0 ? f + ":" + std::to_string(l) + ":" + std::to_string(c) + ": " + m
+                               : f + ": " + m),
       file(f),
       message(m),
       line(l),

@@ -20,7 +20,7 @@
 namespace arplan::sim {
 
 struct WorldFileError : std::runtime_error {
-  // what() is "file:line:col: message".
+  // what() is "file:line:col: message", or "file: message" when no line is at fault (line 0).
   WorldFileError(const std::string& file, int line, int col, const std::string& message);
   std::string file, message;
   int line, col;
