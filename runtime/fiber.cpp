@@ -174,7 +174,17 @@ namespace {
 struct MainStack {
   static constexpr size_t kBytes = size_t{4} << 30;
   explicit MainStack(Runtime& rt) : stack{&rt, kBytes} {}
+  // The fiber is let run off its end rather than destroyed suspended: a forced unwind would
+  // switch stacks behind ASan's back.
+  ~MainStack() {
+    if (!self) return;
+    stopping = true;
+    sanitizer.start(stack.usable, stack.bytes);
+    self = std::move(self).resume();
+    sanitizer.finish(nullptr, nullptr);
+  }
   ReservedStack stack;
+  bool stopping = false;
   ctx::fiber self;
   ctx::fiber caller;
   const std::function<void()>* job = nullptr;
@@ -220,7 +230,7 @@ MainStack& main_stack_of(Runtime& rt) {
     char probe;
     main_cx->c_stack_top = reinterpret_cast<uintptr_t>(ms->stack.usable + MainStack::kBytes);
     main_cx->c_stack_low = reinterpret_cast<uintptr_t>(&probe) - usable_depth(MainStack::kBytes);
-    for (;;) {
+    while (!ms->stopping) {
       try {
         (*ms->job)();
       } catch (const ctx::detail::forced_unwind&) {
@@ -232,6 +242,7 @@ MainStack& main_stack_of(Runtime& rt) {
       ms->caller = std::move(ms->caller).resume();
       ms->sanitizer.finish(&ms->caller_bottom, &ms->caller_size);
     }
+    ms->sanitizer.start(ms->caller_bottom, ms->caller_size);
     return std::move(ms->caller);
   });
   return *ms;

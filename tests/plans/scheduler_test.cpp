@@ -165,9 +165,11 @@ TEST_F(SchedulerTest, TenThousandTasksInOneParComplete) {
 
 TEST_F(SchedulerTest, DeepRecursionInATaskIsALispError) {
   lisp.eval("(defun deep (n) (+ 1 (deep (+ n 1))))");
-  EXPECT_EQ(error_of("(top-level (par (wait-duration 1) (deep 0)))"),
-            "task-error: stack exhausted: the Lisp value stack is full "
-            "(in task ((par 1) (top-level anonymous)))");
+  // Which stack runs out first, the Lisp value stack or the C stack, depends on frame sizes
+  // (sanitizer builds have larger ones); either way it is a stack-exhausted error in the task.
+  const std::string deep = error_of("(top-level (par (wait-duration 1) (deep 0)))");
+  EXPECT_EQ(deep.rfind("task-error: stack exhausted: ", 0), 0u) << deep;
+  EXPECT_NE(deep.find("(in task ((par 1) (top-level anonymous)))"), std::string::npos) << deep;
   // C++ recursing over deep data (a fluent network nested two million deep) stops at the
   // task's own C stack guard: reading it, and whenever walking it before any read.
   lisp.eval("(defvar chain (let ((f (make-fluent :value t)))"
