@@ -178,14 +178,27 @@ class Printer {
   }
 
   // #S(point :x 1 :y 2), slot names from the type's %struct-slots property (set by defstruct).
-  void print_structure(const Vector* s) {
-    out_ += "#S(";
-    print(s->items[0]);
-    Value names;
+  // A type whose %print-function property is a function prints as the string it returns
+  // instead; like a condition's report, it may run Lisp, with the caller's root keeping the
+  // structure alive.
+  void print_structure(Value v) {
+    const Vector* s = v.as<Vector>();
+    Value names, printer;
     if (s->items[0].is(Type::Symbol))
       for (Value p = s->items[0].as<Symbol>()->plist; p.is_cons() && cdr(p).is_cons();
-           p = cdr(cdr(p)))
+           p = cdr(cdr(p))) {
         if (symbol_name(car(p)) == "%struct-slots") names = car(cdr(p));
+        if (symbol_name(car(p)) == "%print-function") printer = car(cdr(p));
+      }
+    if (is_function(printer)) {
+      Value text = cx_.call(printer, {v});
+      if (text.is(Type::String)) {
+        out_ += text.as<String>()->data;
+        return;
+      }
+    }
+    out_ += "#S(";
+    print(s->items[0]);
     for (size_t i = 1; i < s->items.size(); ++i) {
       out_ += ' ';
       if (names.is_cons()) {
@@ -229,7 +242,7 @@ class Printer {
         break;
       case Type::Vector: {
         if (v.as<Vector>()->is_structure()) {
-          print_structure(v.as<Vector>());
+          print_structure(v);
           break;
         }
         out_ += "#(";

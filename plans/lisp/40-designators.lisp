@@ -108,6 +108,9 @@ DESCRIPTION, a list of (key value) pairs."
   (format nil "#<designator ~d ~a ~a>" (designator-id d) (designator-class d)
           (%describe-value (designator-description d))))
 
+;; Designators print as their summary (the printer asks the type's %print-function).
+(%put 'designator '%print-function #'designator-summary)
+
 ;;; Equating.
 (defun %chain-members (d) (gethash :members (designator-chain d)))
 
