@@ -657,12 +657,29 @@ Answers occurs(PredicateCall& call, IndexPtr index) {
 
 // --- locations, beliefs, designators
 
-// The last at-location event of the task or of its closest ancestor that has one.
+// Where a task ran: the last at-location event of the task or of its closest ancestor that
+// has one; failing that, that of the one at-location inside it, when there is exactly one (a
+// goal such as entity-picked-up runs its actions in an at-location child). A task whose
+// subtasks ran at several places has no single location.
 const TraceEvent* task_location_event(const TraceIndex& idx, const TaskEntry& t) {
   const TaskEntry* at = &t;
   for (size_t steps = 0; at && steps <= idx.tasks.size(); ++steps, at = idx.parent(*at))
     if (!at->locations.empty()) return &idx.event(at->locations.back());
-  return nullptr;
+  const TaskEntry* inner = nullptr;
+  std::vector<int64_t> pending(t.children.begin(), t.children.end());
+  for (size_t visited = 0; !pending.empty() && visited <= idx.tasks.size(); ++visited) {
+    const TaskEntry* d = idx.task(pending.back());
+    pending.pop_back();
+    if (!d) continue;
+    if (d->locations.empty()) {
+      pending.insert(pending.end(), d->children.begin(), d->children.end());
+    } else if (inner) {
+      return nullptr;
+    } else {
+      inner = d;
+    }
+  }
+  return inner ? &idx.event(inner->locations.back()) : nullptr;
 }
 
 std::optional<Value> task_location(Ctx& cx, const TraceIndex& idx, const TaskEntry& t) {

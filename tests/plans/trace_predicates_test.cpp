@@ -310,12 +310,16 @@ TEST_F(TracePredicates, OccursOverWorldEvents) {
   EXPECT_FALSE(proves("(occurs (teleported ?x) ?t)"));
 }
 
-TEST_F(TracePredicates, TaskLocationsComeFromTheNearestAncestor) {
-  EXPECT_EQ(rows("(?t ?p)", "(task-location ?t ?p)"), "((3 (1.01 2.0 0.5)) (4 (1.01 2.0 0.5)))");
+TEST_F(TracePredicates, TaskLocationsComeFromTheNearestAncestorOrTheOneAtLocationInside) {
+  // Task 1 (the top level) and task 2 (the pick-up goal) contain the one at-location, task 3;
+  // task 4 runs inside it.
+  EXPECT_EQ(rows("(?t ?p)", "(task-location ?t ?p)"),
+            "((1 (1.01 2.0 0.5)) (2 (1.01 2.0 0.5)) (3 (1.01 2.0 0.5)) (4 (1.01 2.0 0.5)))");
   EXPECT_EQ(values("?p", "(task-location 4 ?p)"), "((1.01 2.0 0.5))");
-  EXPECT_EQ(values("?p", "(task-location 2 ?p)"), "nil");
+  EXPECT_EQ(values("?p", "(task-location 2 ?p)"), "((1.01 2.0 0.5))");
+  EXPECT_EQ(values("?p", "(task-location 5 ?p)"), "nil");
   EXPECT_EQ(values("?d", "(task-location-designator 4 ?d)"), "(7)");
-  EXPECT_EQ(values("?t", "(task-location-designator ?t 7)"), "(3 4)");
+  EXPECT_EQ(values("?t", "(task-location-designator ?t 7)"), "(1 2 3 4)");
   EXPECT_EQ(
       values("?sol", "(and (task-location-designator 4 ?d) (designator-solution ?d ?c ?x ?sol))"),
       "((1.0 2.0 0.5))");

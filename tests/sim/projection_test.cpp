@@ -80,6 +80,9 @@ TEST(Projection, TheTraceRecordsGoalsBeliefsLocationsAndWorldEvents) {
   EXPECT_EQ(count("(belief cup-1 ?p ?c)"), 1);
   EXPECT_GE(count("(occurs (location-changed ?who ?pose) ?t)"), 2);
   EXPECT_EQ(count("(and (task-name ?t (at-location ?l)) (task-location ?t ?pose))"), 2);
+  // Each pick-up goal ran at its own place; the whole plan, at two, has no single location.
+  EXPECT_EQ(count("(and (task-goal ?t (achieve (entity-picked-up ?o))) (task-location ?t ?p))"), 2);
+  EXPECT_EQ(count("(task-location 1 ?p)"), 0);
   EXPECT_EQ(count("(designator-solution ?d :location ?desc ?pose)"), 2);
 }
 
