@@ -37,7 +37,9 @@ bool read_header(const fs::path& plan, ProjectionRequest& request, std::string& 
   std::string line;
   bool seeded = false;
   while (std::getline(in, line) && line.rfind(";;", 0) == 0) {
-    std::string body = line.substr(line.find_first_not_of("; "));
+    const size_t start = line.find_first_not_of("; ");
+    if (start == std::string::npos) continue;
+    const std::string body = line.substr(start);
     const size_t colon = body.find(':');
     if (colon == std::string::npos) continue;
     const std::string key = body.substr(0, colon);
@@ -152,8 +154,10 @@ int golden_test_command(const std::vector<std::string>& args) {
     }
   }
   if (update) return 0;
-  std::cout << (failures ? std::to_string(failures) + " of " : "all ") << plans.size()
-            << " golden traces " << (failures ? "differ" : "match") << "\n";
+  if (failures)
+    std::cout << failures << " of " << plans.size() << " golden tests failed\n";
+  else
+    std::cout << "all " << plans.size() << " golden traces match\n";
   return failures ? 1 : 0;
 }
 
