@@ -137,6 +137,36 @@ Value task_tree(Ctx& cx, const Value*, int) {
   return list;
 }
 
+// (fail), (fail "format" args...), (fail 'type :initarg value ...). A native, so the failure
+// is made, and later reported, at the plan's call of fail: its frame is the innermost with a
+// source position.
+Value fail(Ctx& cx, const Value* a, int n) {
+  cx.rt.load_deferred(cx);  // plan-failure is defined by the plan layer's Lisp
+  Runtime& rt = cx.rt;
+  StackMark mark(cx);
+  Value* base = cx.sp;
+  if (n == 0 || a[0].is(Type::String)) {
+    cx.push(Value::object(rt.intern("plan-failure")));
+    if (n > 0) {
+      cx.push(rt.keyword("format-control"));
+      cx.push(a[0]);
+      cx.push(rt.keyword("format-arguments"));
+      Value rest = Value::nil();
+      for (int i = n; i-- > 1;) rest = rt.cons(a[i], rest);
+      cx.push(rest);
+    }
+  } else {
+    for (int i = 0; i < n; ++i) cx.push(a[i]);
+  }
+  Value condition = a[0].is(Type::Condition) && n == 1
+                        ? a[0]
+                        : cx.call(Value::object(rt.intern("make-condition")), base,
+                                  static_cast<int>(cx.sp - base));
+  cx.push(condition);
+  cx.call(Value::object(rt.intern("error")), {condition});
+  simple_error(cx, "fail: the failure was not signalled");
+}
+
 Value scheduler_steps(Ctx& cx, const Value*, int) {
   return Value::fixnum(static_cast<int64_t>(plans_of(cx).scheduler().steps()));
 }
@@ -171,6 +201,9 @@ void install_task_natives(Runtime& rt) {
                    "one, else what it ran in the last run.");
   rt.define_native("clear-code-replacements", clear_code_replacements, 0,
                    "Forgets every replace-task-code.");
+  rt.define_native("fail", fail, Arity::at_least(0),
+                   "(fail), (fail \"format\" args...) or (fail 'failure-type :initarg value ...): "
+                   "signals a plan failure in the current task.");
   rt.define_native("%scheduler-steps", scheduler_steps, 0,
                    "Tasks resumed so far in this run, for benchmarks and tests.");
   rt.define_native("task-tree", task_tree, 0,

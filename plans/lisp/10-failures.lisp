@@ -40,13 +40,8 @@
 (define-condition manipulation-failure (plan-failure)
   ((reason :initarg :reason :initform nil :reader failure-reason)))
 
-(defun fail (&rest args)
-  "(fail), (fail \"format\" args...) or (fail 'failure-type :initarg value ...): signals a
-plan failure in the current task."
-  (cond ((null args) (error 'plan-failure))
-        ((stringp (car args))
-         (error 'plan-failure :format-control (car args) :format-arguments (cdr args)))
-        (t (apply #'error args))))
+;; fail is a native (task_natives.cpp), so that an unhandled failure is reported at the
+;; plan's own call of fail rather than inside this file.
 
 ;; (with-failure-handling ((TYPE (VAR) HANDLER...) ...) BODY...): runs BODY; a failure of a
 ;; TYPE runs its HANDLER, in which (retry) runs BODY again and (return V) returns V. A handler
