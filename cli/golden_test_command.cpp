@@ -53,8 +53,10 @@ bool read_header(const fs::path& plan, ProjectionRequest& request, std::string& 
       seeded = end != value.c_str() && !*end;
     }
   }
-  if (request.world_file.empty()) error = "its header has no ';; world: FILE' line";
-  else if (!seeded) error = "its header has no ';; seed: N' line";
+  if (request.world_file.empty())
+    error = "its header has no ';; world: FILE' line";
+  else if (!seeded)
+    error = "its header has no ';; seed: N' line";
   return error.empty();
 }
 

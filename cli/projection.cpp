@@ -27,14 +27,14 @@ bool project(const ProjectionRequest& request, Projection& out, std::ostream& er
   }
   try {
     lisp.load_file(request.plan_file);
-    out.plan = request.plan.empty()
-                   ? lisp.print(lisp.eval("(car (last *top-level-plans*))"), false)
-                   : request.plan;
+    out.plan = request.plan.empty() ? lisp.print(lisp.eval("(car (last *top-level-plans*))"), false)
+                                    : request.plan;
     if (out.plan == "nil") {
       err << request.plan_file << ": no def-top-level-plan to run\n";
       return false;
     }
-    if (!lisp.truthy(lisp.call("member", {lisp.symbol(out.plan), lisp.eval("*top-level-plans*")}))) {
+    if (!lisp.truthy(
+            lisp.call("member", {lisp.symbol(out.plan), lisp.eval("*top-level-plans*")}))) {
       err << request.plan_file << ": no top-level plan named " << out.plan << "\n";
       return false;
     }
@@ -64,7 +64,8 @@ void define_use_world(Interpreter& lisp) {
         if (seed < 0) in.call("error", {in.string("use-world: the seed must be at least 0")});
         std::string error;
         const sim::SimModule* sim = load_sim_module(error);
-        if (!sim || !sim->install_projection(in.runtime(), file, static_cast<uint64_t>(seed), error))
+        if (!sim ||
+            !sim->install_projection(in.runtime(), file, static_cast<uint64_t>(seed), error))
           in.call("error", {in.string("~a"), in.string(error)});
         return in.symbol("t");
       },

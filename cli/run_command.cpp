@@ -83,8 +83,8 @@ int run_command(const std::vector<std::string>& args) {
   if (!project(request, run, std::cerr)) return 1;
   char duration[32];
   std::snprintf(duration, sizeof duration, "%.2f", run.duration);
-  std::cout << run.plan << ": " << (run.succeeded ? "succeeded" : "failed") << " after "
-            << duration << " s of simulated time (seed " << request.seed << ")\n";
+  std::cout << run.plan << ": " << (run.succeeded ? "succeeded" : "failed") << " after " << duration
+            << " s of simulated time (seed " << request.seed << ")\n";
   if (!run.succeeded) std::cout << "failure: " << run.failure << "\n";
   std::cout << "\n" << plans::format_task_table(*run.trace);
   int status = run.succeeded ? 0 : 1;

@@ -47,7 +47,8 @@ class Join {
 
   Value parallel(ChildMode mode, const std::vector<ChildSpec>& specs,
                  const std::vector<std::pair<size_t, size_t>>& orders) {
-    for (const ChildSpec& spec : specs) kids_.push_back(s_.spawn(cx_, spec.name, spec.thunk, spec.code));
+    for (const ChildSpec& spec : specs)
+      kids_.push_back(s_.spawn(cx_, spec.name, spec.thunk, spec.code));
     for (auto [before, after] : orders) {
       kids_[after]->start_after.push_back(kids_[before]);
       kids_[before]->successors.push_back(kids_[after]);

@@ -125,9 +125,9 @@ Value set_value(Ctx& cx, const Value* a, int) {
   Fluent& f = leaf_argument(cx, a[0]);
   f.value = a[1];
   if (f.traced)
-    PlanRuntime::of(cx.rt).record(cx, "fluent",
-                                  {{"name", TraceRecorder::sexp(cx, f.name)},
-                                   {"value", TraceRecorder::sexp(cx, a[1])}});
+    PlanRuntime::of(cx.rt).record(
+        cx, "fluent",
+        {{"name", TraceRecorder::sexp(cx, f.name)}, {"value", TraceRecorder::sexp(cx, a[1])}});
   pulse(cx, f);
   return a[1];
 }
@@ -144,7 +144,7 @@ Value wait_for(Ctx& cx, const Value* a, int) {
   // already true.
   double timeout = -1;
   if (!a[1].is_nil()) {
-    timeout = a[1].is_fixnum() ? static_cast<double>(a[1].as_fixnum())
+    timeout = a[1].is_fixnum()       ? static_cast<double>(a[1].as_fixnum())
               : a[1].is(Type::Float) ? a[1].as<Float>()->value
                                      : -1;
     if (!std::isfinite(timeout) || timeout < 0)

@@ -54,8 +54,7 @@ void PlanRuntime::register_lisp_process_module(const std::string& name, Value fn
 
 Value PlanRuntime::execute(Ctx& cx, const std::string& name, Value action) {
   auto it = modules_.find(name);
-  if (it == modules_.end())
-    simple_error(cx, "no process module named " + name + " is registered");
+  if (it == modules_.end()) simple_error(cx, "no process module named " + name + " is registered");
   Task* self = Scheduler::task_of(cx);
   if (!self) simple_error(cx, "process modules run actions for tasks: call them inside a plan");
   Module& m = it->second;

@@ -177,9 +177,8 @@ void Scheduler::start_fiber(Task* t) {
           t->error = e.condition.get();
           end = TaskStatus::Failed;
         } catch (NonLocalExit&) {
-          t->error = make_condition(
-              fcx, Value::object(fcx.rt.sym.control_error),
-              "return-from or throw cannot leave the task it was made in");
+          t->error = make_condition(fcx, Value::object(fcx.rt.sym.control_error),
+                                    "return-from or throw cannot leave the task it was made in");
           end = TaskStatus::Failed;
         } catch (Fiber::Unwind&) {
           end = TaskStatus::Evaporated;

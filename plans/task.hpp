@@ -38,7 +38,7 @@ struct Task {
   TimerKey timer{};
   double created_at = 0, started_at = -1, ended_at = -1;
   std::map<std::string, int> child_names;  // how often each child name was used, for paths
-  std::vector<Task*> ended_children;  // in the order they ended, since the current join began
+  std::vector<Task*> ended_children;       // in the order they ended, since the current join began
   std::vector<Task*> start_after;  // partial-order: tasks that must end before this one runs
   std::vector<Task*> successors;   // partial-order: the tasks whose start_after holds this one
   std::unique_ptr<Fiber> fiber;

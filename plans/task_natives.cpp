@@ -132,8 +132,8 @@ Value task_tree(Ctx& cx, const Value*, int) {
   const auto& tasks = plans_of(cx).scheduler().tasks();
   Value list = Value::nil();
   for (size_t i = tasks.size(); i-- > 0;)
-    list = cx.rt.cons(cx.rt.cons(tasks[i]->path, cx.rt.keyword(status_name(tasks[i]->status))),
-                      list);
+    list =
+        cx.rt.cons(cx.rt.cons(tasks[i]->path, cx.rt.keyword(status_name(tasks[i]->status))), list);
   return list;
 }
 

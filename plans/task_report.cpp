@@ -94,8 +94,8 @@ std::string task_tree_dot(const Trace& trace) {
       "digraph task_tree {\n  rankdir=TB;\n  node [shape=box, style=\"rounded,filled\", "
       "fontname=\"Helvetica\", fontsize=10];\n";
   for (const TaskRow& row : task_rows(trace)) {
-    const std::string label = row.name + "\n" + row.status + "  " + fixed(row.started) + "-" +
-                              fixed(row.ended) + " s";
+    const std::string label =
+        row.name + "\n" + row.status + "  " + fixed(row.started) + "-" + fixed(row.ended) + " s";
     out += "  t" + std::to_string(row.id) + " [label=" + dot_quoted(label) +
            ", fillcolor=" + colour_of(row.status) + "];\n";
     if (row.parent)

@@ -494,8 +494,8 @@ std::optional<Value> Reader::read() {
       } else {
         // The first cell carries the list's position; each later one its element's, so that
         // hosts reading data (world files) can name where a faulty atom is.
-        Value cell = f.head.is_nil() ? make_cons(datum, f.line, f.col)
-                                     : make_cons(datum, line, col);
+        Value cell =
+            f.head.is_nil() ? make_cons(datum, f.line, f.col) : make_cons(datum, line, col);
         if (f.head.is_nil())
           f.head = cell;
         else

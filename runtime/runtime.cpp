@@ -2,7 +2,6 @@
 // types, and the per-context value stacks (reserved with mmap and committed lazily).
 #include "runtime/runtime.hpp"
 
-
 #include <algorithm>
 #include <iostream>
 

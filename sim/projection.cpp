@@ -58,7 +58,8 @@ std::vector<double> numbers(Ctx& cx, Value list, size_t min, size_t max, const c
 
 Value number_list(Runtime& rt, std::initializer_list<double> xs) {
   Value list = Value::nil();
-  for (auto it = std::rbegin(xs); it != std::rend(xs); ++it) list = rt.cons(rt.make_float(*it), list);
+  for (auto it = std::rbegin(xs); it != std::rend(xs); ++it)
+    list = rt.cons(rt.make_float(*it), list);
   return list;
 }
 
@@ -100,23 +101,23 @@ void act_in_time(Ctx& cx, Projection& p, Act act) {
   };
   for (const SimEvent& e : happened) {
     advance_to(e.time);
-    plans.record(cx, "world",
-                 {{"event", event_kind_name(e.kind)},
-                  {"subject", e.subject},
-                  {"other", e.other},
-                  {"reason", e.reason == Reason::None ? "" : reason_name(e.reason)},
-                  {"pose", std::vector<double>{e.pose.x, e.pose.y, e.pose.theta}},
-                  {"position", std::vector<double>{e.position.x, e.position.y, e.position.z}},
-                  {"covariance",
-                   std::vector<double>{e.covariance[0], e.covariance[1], e.covariance[2]}}});
+    plans.record(
+        cx, "world",
+        {{"event", event_kind_name(e.kind)},
+         {"subject", e.subject},
+         {"other", e.other},
+         {"reason", e.reason == Reason::None ? "" : reason_name(e.reason)},
+         {"pose", std::vector<double>{e.pose.x, e.pose.y, e.pose.theta}},
+         {"position", std::vector<double>{e.position.x, e.position.y, e.position.z}},
+         {"covariance", std::vector<double>{e.covariance[0], e.covariance[1], e.covariance[2]}}});
   }
   advance_to(end);
 }
 
 Value navigation(Ctx& cx, Value action) {
   Projection& p = projection_of(cx);
-  const std::vector<double> g = numbers(cx, prop(cx, action, "goal-pose"), 3, 3,
-                                        "a goal pose (x y theta) of finite numbers");
+  const std::vector<double> g =
+      numbers(cx, prop(cx, action, "goal-pose"), 3, 3, "a goal pose (x y theta) of finite numbers");
   NavigationResult r;
   act_in_time(cx, p, [&](SimWorld& w) { r = navigate(w, {g[0], g[1], g[2]}); });
   if (!r.ok())
@@ -143,13 +144,14 @@ Value perception(Ctx& cx, Value action) {
   if (!r.ok() || r.detections.empty())
     fail(cx, "perception-failure", r.ok() ? Reason::NotVisible : r.reason,
          "cannot see " + query + ": " + reason_name(r.ok() ? Reason::NotVisible : r.reason));
-  const auto nearest = std::min_element(
-      r.detections.begin(), r.detections.end(),
-      [](const Detection& a, const Detection& b) { return a.range < b.range; });
+  const auto nearest =
+      std::min_element(r.detections.begin(), r.detections.end(),
+                       [](const Detection& a, const Detection& b) { return a.range < b.range; });
   Runtime& rt = cx.rt;
   StackMark mark(cx);
   cx.push(number_list(rt, {nearest->position.x, nearest->position.y, nearest->position.z}));
-  cx.push(number_list(rt, {nearest->covariance[0], nearest->covariance[1], nearest->covariance[2]}));
+  cx.push(
+      number_list(rt, {nearest->covariance[0], nearest->covariance[1], nearest->covariance[2]}));
   return rt.list({rt.keyword("name"), Value::object(rt.intern(nearest->object)),
                   rt.keyword("position"), cx.sp[-2], rt.keyword("covariance"), cx.sp[-1]});
 }
@@ -213,9 +215,8 @@ void install_projection(Runtime& rt, const WorldSpec& world, uint64_t seed) {
   plans.run_header()["seed"] = static_cast<int64_t>(seed);
   Value reset = rt.define_native("%reset-projection", reset_projection, 0,
                                  "Puts the projection world back as its file describes it.");
-  run_on_main_stack(rt, [&] {
-    rt.main().call(Value::object(rt.intern("add-run-start-hook")), {reset});
-  });
+  run_on_main_stack(
+      rt, [&] { rt.main().call(Value::object(rt.intern("add-run-start-hook")), {reset}); });
 }
 
 }  // namespace arplan::sim

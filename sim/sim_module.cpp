@@ -6,8 +6,8 @@
 
 namespace {
 
-bool install_projection_from_file(arplan::Runtime& rt, const std::string& world_file,
-                                  uint64_t seed, std::string& error) {
+bool install_projection_from_file(arplan::Runtime& rt, const std::string& world_file, uint64_t seed,
+                                  std::string& error) {
   try {
     arplan::sim::install_projection(rt, arplan::sim::load_world_file(world_file), seed);
     return true;

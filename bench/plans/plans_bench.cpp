@@ -61,8 +61,8 @@ void projection_speed(const sim::WorldSpec& world) {
   t0 = Clock::now();
   for (int i = 0; i < runs; ++i) {
     w.reset(1);
-    for (auto [cup, arm, dx] : {std::tuple{"cup-1", sim::Arm::Left, 0.15},
-                                std::tuple{"cup-2", sim::Arm::Right, -0.15}}) {
+    for (auto [cup, arm, dx] :
+         {std::tuple{"cup-1", sim::Arm::Left, 0.15}, std::tuple{"cup-2", sim::Arm::Right, -0.15}}) {
       const sim::Vec3 belief = sim::perceive(w, cup).detections.front().position;
       sim::navigate(w, {belief.x + dx, belief.y - 0.55, 1.5708});
       const sim::Vec3 close = sim::perceive(w, cup).detections.front().position;
@@ -75,8 +75,9 @@ void projection_speed(const sim::WorldSpec& world) {
   std::printf("projecting pick-two-cups (%d runs, 1 thread):\n", runs);
   std::printf("  %.1f s simulated in %.2f ms: %.0fx faster than real time   target >= 1000x  %s\n",
               simulated, plan_wall * 1e3, speed, verdict(speed >= 1000));
-  std::printf("  peer, the same actions on the simulator alone: %.2f ms (plan layer adds %.2fx)\n\n",
-              sim_wall * 1e3, plan_wall / sim_wall);
+  std::printf(
+      "  peer, the same actions on the simulator alone: %.2f ms (plan layer adds %.2fx)\n\n",
+      sim_wall * 1e3, plan_wall / sim_wall);
 }
 
 void ten_thousand_tasks() {
@@ -96,8 +97,9 @@ void ten_thousand_tasks() {
   Value work = rt.intern("work")->value;
   t0 = Clock::now();
   for (int i = 0; i < n; ++i) {
-    Fiber f(rt, [&](Ctx& cx) { cx.call(work, {Value::fixnum(i)}); },
-            FiberStackSize{size_t{64} << 20, size_t{1} << 18});
+    Fiber f(
+        rt, [&](Ctx& cx) { cx.call(work, {Value::fixnum(i)}); },
+        FiberStackSize{size_t{64} << 20, size_t{1} << 18});
     f.resume();
   }
   const double fibers_s = seconds_since(t0);

@@ -63,8 +63,8 @@ std::vector<std::string> task_events(const Trace& trace) {
     } else if (e.kind == "task-status") {
       line << text(e.fields.at("status"));
       if (e.fields.count("result"))
-        line << " result " << text(e.fields.at("result")) << " error "
-             << text(e.fields.at("error")) << " type " << text(e.fields.at("error-type"));
+        line << " result " << text(e.fields.at("result")) << " error " << text(e.fields.at("error"))
+             << " type " << text(e.fields.at("error-type"));
     } else {
       continue;
     }
@@ -172,8 +172,9 @@ TEST_F(SchedulerTest, DeepRecursionInATaskIsALispError) {
   EXPECT_NE(deep.find("(in task ((par 1) (top-level anonymous)))"), std::string::npos) << deep;
   // C++ recursing over deep data (a fluent network nested two million deep) stops at the
   // task's own C stack guard: reading it, and whenever walking it before any read.
-  lisp.eval("(defvar chain (let ((f (make-fluent :value t)))"
-            "  (dotimes (i 1000000) (setq f (fl-not (fl-not f)))) f))");
+  lisp.eval(
+      "(defvar chain (let ((f (make-fluent :value t)))"
+      "  (dotimes (i 1000000) (setq f (fl-not (fl-not f)))) f))");
   const std::string too_deep =
       "stack exhausted: nesting too deep (the C stack is nearly used up) (in task ";
   EXPECT_EQ(error_of("(top-level (seq (value chain)))"),
@@ -185,17 +186,18 @@ TEST_F(SchedulerTest, DeepRecursionInATaskIsALispError) {
 }
 
 TEST_F(SchedulerTest, GarbageCollectionDuringARunKeepsEveryTasksData) {
-  EXPECT_EQ(ev("(top-level"
-               "  (let ((sums (par-loop (i (loop for i below 200 collect i))"
-               "                (let ((l (loop for j below 500 collect (list i j (make-string 8)))))"
-               "                  (wait-duration 1)"
-               "                  (when (zerop (mod i 50)) (gc))"
-               "                  (loop for j below 1000 collect (cons j j))"
-               "                  (wait-duration 1)"
-               "                  (reduce #'+ (mapcar #'cadr l))))))"
-               "    (gc)"
-               "    (list (length sums) (every (lambda (s) (= s 124750)) sums))))"),
-            "(200 t)");
+  EXPECT_EQ(
+      ev("(top-level"
+         "  (let ((sums (par-loop (i (loop for i below 200 collect i))"
+         "                (let ((l (loop for j below 500 collect (list i j (make-string 8)))))"
+         "                  (wait-duration 1)"
+         "                  (when (zerop (mod i 50)) (gc))"
+         "                  (loop for j below 1000 collect (cons j j))"
+         "                  (wait-duration 1)"
+         "                  (reduce #'+ (mapcar #'cadr l))))))"
+         "    (gc)"
+         "    (list (length sums) (every (lambda (s) (= s 124750)) sums))))"),
+      "(200 t)");
   // The tasks' names, paths and results survive the collections too.
   EXPECT_EQ(lisp.print(lisp.eval("(nth 200 (task-tree))")),
             "(((par-loop 199) (top-level anonymous)) . :succeeded)");
@@ -217,7 +219,8 @@ TEST_F(SchedulerTest, AFluentChangeWakesItsWaiterOnTheNextStep) {
                "         (progn (wait-duration 1)"
                "                (par (progn (setq set-at (steps)) (setf (value f) t))"
                "                     (push 'x log) (push 'y log) (push 'z log)))))"
-               "  (list (- (cadr (car (last log))) set-at) (reverse (mapcar (lambda (e) (if (consp e) (car e) e)) log))))"),
+               "  (list (- (cadr (car (last log))) set-at) (reverse (mapcar (lambda (e) (if (consp "
+               "e) (car e) e)) log))))"),
             "(1 (woke x y z))");
 }
 

@@ -2,6 +2,8 @@
 // modules. The same seed gives the same trace byte for byte, across runs and interpreters,
 // for 20 seeds; different seeds give different perception noise; the plan succeeds and takes
 // about the paper's 48 s; failures come back as plan failures with the sim's reason.
+#include "sim/projection.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -11,7 +13,6 @@
 #include "plans/trace_io.hpp"
 #include "reasoning/prolog/prolog.hpp"
 #include "runtime/interpreter.hpp"
-#include "sim/projection.hpp"
 #include "sim_test_worlds.hpp"
 
 namespace arplan::sim {
@@ -73,7 +74,9 @@ TEST(Projection, TheTraceRecordsGoalsBeliefsLocationsAndWorldEvents) {
     return p.lisp.to_integer(p.lisp.eval("(length (force-ll (prolog '" + query + ")))"));
   };
   EXPECT_EQ(count("(task-goal ?t (achieve (entity-picked-up ?o)))"), 2);
-  EXPECT_EQ(count("(and (task-goal ?t (achieve (entity-picked-up ?o))) (task-outcome ?t :succeeded))"), 2);
+  EXPECT_EQ(
+      count("(and (task-goal ?t (achieve (entity-picked-up ?o))) (task-outcome ?t :succeeded))"),
+      2);
   EXPECT_EQ(count("(occurs (grasp-succeeded ?o ?arm) ?t)"), 2);
   EXPECT_EQ(count("(occurs (grasp-succeeded cup-1 left) ?t)"), 1);
   EXPECT_EQ(count("(occurs (grasp-succeeded cup-2 right) ?t)"), 1);
@@ -94,7 +97,8 @@ TEST(Projection, TracePredicatesAnswerTheSameOnTheLiveRunAndOnItsSavedFile) {
       "(and (task-path ?t ?p) (subtask ?p2 ?t) (task-name ?t ?n))",
       "(subtask+ 1 ?d)",
       "(occurs ?event ?time)",
-      "(and (task-goal ?t (achieve (entity-picked-up ?o ?arm))) (subtask+ ?t ?a) (task-location ?a ?pose))",
+      "(and (task-goal ?t (achieve (entity-picked-up ?o ?arm))) (subtask+ ?t ?a) (task-location ?a "
+      "?pose))",
       "(belief-at ?o ?p ?c ?t)",
       "(holds (task-status 4 ?s) (at 10.0))",
       "(holds (fluent-value robot-pose ?v) (at 30.0))",
@@ -105,7 +109,8 @@ TEST(Projection, TracePredicatesAnswerTheSameOnTheLiveRunAndOnItsSavedFile) {
   std::vector<std::string> live;
   for (const std::string& q : queries) live.push_back(answers(q));
   plans::PlanRuntime& plans = plans::PlanRuntime::of(p.lisp.runtime());
-  plans.use_loaded_trace(plans::trace_from_jsonl(plans::trace_to_jsonl(plans.live_trace()), "saved"));
+  plans.use_loaded_trace(
+      plans::trace_from_jsonl(plans::trace_to_jsonl(plans.live_trace()), "saved"));
   for (size_t i = 0; i < queries.size(); ++i) {
     EXPECT_EQ(live[i], answers(queries[i])) << queries[i];
     EXPECT_NE(live[i], "nil") << queries[i] << " has no answers to compare";
@@ -115,13 +120,15 @@ TEST(Projection, TracePredicatesAnswerTheSameOnTheLiveRunAndOnItsSavedFile) {
 TEST(Projection, ProcessModuleFailuresArePlanFailuresWithTheSimsReason) {
   Projector p(1);
   EXPECT_THROW(p.run("(top-level (perceive (an object (type cup) (name cup-9))))"), Error);
-  const std::string reason = p.lisp.print(p.lisp.eval(
-      "(handler-case (top-level (achieve '(robot-at (0.0 0.4 1.5708))))"
-      "  (navigation-failure (f) (failure-reason f)))"));
+  const std::string reason =
+      p.lisp.print(p.lisp.eval("(handler-case (top-level (achieve '(robot-at (0.0 0.4 1.5708))))"
+                               "  (navigation-failure (f) (failure-reason f)))"));
   EXPECT_EQ(reason, "blocked");
-  const std::string bad = p.lisp.print(p.lisp.eval(
-      "(handler-case (top-level (pm-execute 'navigation (an action (type navigate) (goal-pose '(0 0)))))"
-      "  (error (e) (format nil \"~a\" e)))"), false);
+  const std::string bad =
+      p.lisp.print(p.lisp.eval("(handler-case (top-level (pm-execute 'navigation (an action (type "
+                               "navigate) (goal-pose '(0 0)))))"
+                               "  (error (e) (format nil \"~a\" e)))"),
+                   false);
   EXPECT_NE(bad.find("goal pose"), std::string::npos) << bad;
 }
 

@@ -58,8 +58,10 @@ TEST(WorldFile, SyntaxErrorsCarryTheirPosition) {
   EXPECT_EQ(error_of("(world w\n  (room :min (0 0)"),
             "test.rpl:2:3: end of file inside a list opened here");
   EXPECT_EQ(error_of("(world w))"), "test.rpl:1:10: unexpected ')'");
-  EXPECT_EQ(error_of("(world w #(1 2))"), "test.rpl:1:10: expected a list, symbol, number or string");
-  EXPECT_EQ(error_of("(world w (a . b))"), "test.rpl:1:10: a dotted list has no meaning in a world file");
+  EXPECT_EQ(error_of("(world w #(1 2))"),
+            "test.rpl:1:10: expected a list, symbol, number or string");
+  EXPECT_EQ(error_of("(world w (a . b))"),
+            "test.rpl:1:10: a dotted list has no meaning in a world file");
   EXPECT_EQ(error_of(std::string(200, '(')).rfind("test.rpl:1:200: end of file", 0), 0u);
 }
 
