@@ -22,12 +22,6 @@ std::vector<Value> list_items(Ctx& cx, Value list, const char* what) {
   return items;
 }
 
-double number_of(Ctx& cx, Value v) {
-  if (v.is_fixnum()) return static_cast<double>(v.as_fixnum());
-  if (v.is(Type::Float)) return v.as<Float>()->value;
-  type_error(cx, v, "a number");
-}
-
 Value top_level(Ctx& cx, const Value* a, int) {
   return plans_of(cx).run_top_level(cx, a[0], a[1], a[2]);
 }
@@ -77,7 +71,7 @@ Value current_task_path(Ctx& cx, const Value*, int) {
 Value sim_time(Ctx& cx, const Value*, int) { return cx.rt.make_float(plan_time(cx)); }
 
 Value wait_duration(Ctx& cx, const Value* a, int) {
-  const double seconds = number_of(cx, a[0]);
+  const double seconds = as_real(cx, a[0]);
   if (!std::isfinite(seconds) || seconds < 0)
     type_error(cx, a[0], "a duration: a finite number of seconds, at least 0");
   advance_time(cx, seconds);

@@ -277,6 +277,11 @@ inline int64_t as_fixnum(Ctx& cx, Value v) {
   if (!v.is_fixnum()) type_error(cx, v, "an integer");
   return v.as_fixnum();
 }
+inline double as_real(Ctx& cx, Value v) {
+  if (v.is_fixnum()) return static_cast<double>(v.as_fixnum());
+  if (!v.is(Type::Float)) type_error(cx, v, "a number");
+  return v.as<Float>()->value;
+}
 inline Symbol* as_symbol(Ctx& cx, Value v);  // nil is not a Symbol object: see symbol_name()
 inline String* as_string(Ctx& cx, Value v) {
   if (!v.is(Type::String)) type_error(cx, v, "a string");

@@ -30,11 +30,6 @@ inline double float_of(Value v) { return v.as<Float>()->value; }
 inline Value t(Ctx& cx) { return Value::object(cx.rt.sym.t); }
 inline Value boolean(Ctx& cx, bool b) { return b ? t(cx) : Value::nil(); }
 
-inline double real(Ctx& cx, Value v) {
-  if (v.is_fixnum()) return static_cast<double>(v.as_fixnum());
-  if (is_float(v)) return float_of(v);
-  type_error(cx, v, "a number");
-}
 inline void check_number(Ctx& cx, Value v) {
   if (!v.is_number()) type_error(cx, v, "a number");
 }
@@ -48,11 +43,11 @@ Value integer_from_double(Ctx& cx, double d) {
 
 Value add2(Ctx& cx, Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) return fixnum(cx, a.as_fixnum() + b.as_fixnum());
-  return make_real(cx, real(cx, a) + real(cx, b));
+  return make_real(cx, as_real(cx, a) + as_real(cx, b));
 }
 Value sub2(Ctx& cx, Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) return fixnum(cx, a.as_fixnum() - b.as_fixnum());
-  return make_real(cx, real(cx, a) - real(cx, b));
+  return make_real(cx, as_real(cx, a) - as_real(cx, b));
 }
 Value mul2(Ctx& cx, Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) {
@@ -60,7 +55,7 @@ Value mul2(Ctx& cx, Value a, Value b) {
     if (__builtin_mul_overflow(a.as_fixnum(), b.as_fixnum(), &r)) overflow(cx);
     return fixnum(cx, r);
   }
-  return make_real(cx, real(cx, a) * real(cx, b));
+  return make_real(cx, as_real(cx, a) * as_real(cx, b));
 }
 Value div2(Ctx& cx, Value a, Value b) {
   if (a.is_fixnum() && b.is_fixnum()) {
@@ -69,8 +64,8 @@ Value div2(Ctx& cx, Value a, Value b) {
     if (x % y == 0) return fixnum(cx, x / y);
     return make_real(cx, static_cast<double>(x) / static_cast<double>(y));
   }
-  double y = real(cx, b);
-  double x = real(cx, a);
+  double y = as_real(cx, b);
+  double x = as_real(cx, a);
   if (y == 0.0) division_by_zero(cx);
   return make_real(cx, x / y);
 }
@@ -185,7 +180,7 @@ Value one_minus(Ctx& cx, const Value* a, int) { return sub2(cx, a[0], Value::fix
 Value abs_(Ctx& cx, const Value* a, int) {
   if (a[0].is_fixnum())
     return fixnum(cx, a[0].as_fixnum() < 0 ? -a[0].as_fixnum() : a[0].as_fixnum());
-  return make_real(cx, std::fabs(real(cx, a[0])));
+  return make_real(cx, std::fabs(as_real(cx, a[0])));
 }
 Value max_(Ctx& cx, const Value* a, int n) {
   Value best = a[0];
@@ -243,7 +238,7 @@ Value divide_rounding(Ctx& cx, const Value* a, int n, Rounding mode) {
     q = fixnum(cx, qi);
     r = Value::fixnum(ri);
   } else {
-    double x = real(cx, num), y = real(cx, den);
+    double x = as_real(cx, num), y = as_real(cx, den);
     if (y == 0.0) division_by_zero(cx);
     double v = x / y, qd;
     switch (mode) {
@@ -345,7 +340,7 @@ Value expt_(Ctx& cx, const Value* a, int) {
     }
     return fixnum(cx, result);
   }
-  double b = real(cx, base), e = real(cx, power);
+  double b = as_real(cx, base), e = as_real(cx, power);
   if (b < 0 && e != std::floor(e)) {
     signal_error(cx, cx.rt.sym.arithmetic_error, "expt of a negative number to a fractional power");
   }
@@ -354,7 +349,7 @@ Value expt_(Ctx& cx, const Value* a, int) {
 }
 
 Value sqrt_(Ctx& cx, const Value* a, int) {
-  double x = real(cx, a[0]);
+  double x = as_real(cx, a[0]);
   if (x < 0) signal_error(cx, cx.rt.sym.arithmetic_error, "sqrt of a negative number");
   return make_real(cx, std::sqrt(x));
 }
@@ -366,10 +361,10 @@ Value isqrt_(Ctx& cx, const Value* a, int) {
   while ((r + 1) * (r + 1) <= x) ++r;
   return Value::fixnum(r);
 }
-Value exp_(Ctx& cx, const Value* a, int) { return make_real(cx, std::exp(real(cx, a[0]))); }
+Value exp_(Ctx& cx, const Value* a, int) { return make_real(cx, std::exp(as_real(cx, a[0]))); }
 
 double checked_log(Ctx& cx, Value v) {
-  double x = real(cx, v);
+  double x = as_real(cx, v);
   if (x == 0) division_by_zero(cx);
   if (x < 0) signal_error(cx, cx.rt.sym.arithmetic_error, "log of a negative number");
   return std::log(x);
@@ -384,14 +379,14 @@ Value log_(Ctx& cx, const Value* a, int n) {
 
 template <double (*F)(double)>
 Value unary_float(Ctx& cx, const Value* a, int) {
-  return make_real(cx, F(real(cx, a[0])));
+  return make_real(cx, F(as_real(cx, a[0])));
 }
 double c_sin(double x) { return std::sin(x); }
 double c_cos(double x) { return std::cos(x); }
 double c_tan(double x) { return std::tan(x); }
 
 Value inverse_trig(Ctx& cx, Value v, double (*f)(double)) {
-  double x = real(cx, v);
+  double x = as_real(cx, v);
   if (x < -1 || x > 1) signal_error(cx, cx.rt.sym.arithmetic_error, "argument outside [-1, 1]");
   return make_real(cx, f(x));
 }
@@ -402,19 +397,19 @@ Value acos_(Ctx& cx, const Value* a, int) {
   return inverse_trig(cx, a[0], [](double x) { return std::acos(x); });
 }
 Value atan_(Ctx& cx, const Value* a, int n) {
-  if (n == 1) return make_real(cx, std::atan(real(cx, a[0])));
-  return make_real(cx, std::atan2(real(cx, a[0]), real(cx, a[1])));
+  if (n == 1) return make_real(cx, std::atan(as_real(cx, a[0])));
+  return make_real(cx, std::atan2(as_real(cx, a[0]), as_real(cx, a[1])));
 }
 
 Value float_(Ctx& cx, const Value* a, int n) {
   if (n == 2 && !is_float(a[1])) type_error(cx, a[1], "a float");
   if (is_float(a[0])) return a[0];
-  return make_real(cx, real(cx, a[0]));
+  return make_real(cx, as_real(cx, a[0]));
 }
 
-Value zerop(Ctx& cx, const Value* a, int) { return boolean(cx, real(cx, a[0]) == 0.0); }
-Value plusp(Ctx& cx, const Value* a, int) { return boolean(cx, real(cx, a[0]) > 0.0); }
-Value minusp(Ctx& cx, const Value* a, int) { return boolean(cx, real(cx, a[0]) < 0.0); }
+Value zerop(Ctx& cx, const Value* a, int) { return boolean(cx, as_real(cx, a[0]) == 0.0); }
+Value plusp(Ctx& cx, const Value* a, int) { return boolean(cx, as_real(cx, a[0]) > 0.0); }
+Value minusp(Ctx& cx, const Value* a, int) { return boolean(cx, as_real(cx, a[0]) < 0.0); }
 Value evenp(Ctx& cx, const Value* a, int) { return boolean(cx, (as_fixnum(cx, a[0]) & 1) == 0); }
 Value oddp(Ctx& cx, const Value* a, int) { return boolean(cx, (as_fixnum(cx, a[0]) & 1) != 0); }
 
@@ -423,7 +418,7 @@ Value signum_(Ctx& cx, const Value* a, int) {
     int64_t x = a[0].as_fixnum();
     return Value::fixnum((x > 0) - (x < 0));
   }
-  double x = real(cx, a[0]);
+  double x = as_real(cx, a[0]);
   if (x == 0 || std::isnan(x)) return a[0];
   return make_real(cx, x > 0 ? 1.0 : -1.0);
 }
