@@ -2,12 +2,10 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 
 #include "cli/plan_commands.hpp"
 #include "cli/projection.hpp"
-#include "cli/sim_loader.hpp"
 #include "plans/task_report.hpp"
 #include "plans/trace_io.hpp"
 
@@ -29,16 +27,6 @@ bool parse_seed(const std::string& text, uint64_t& seed) {
   errno = 0;
   seed = std::strtoull(text.c_str(), &end, 10);
   return !errno && end != text.c_str() && !*end && text[0] != '-';
-}
-
-// Writes `text` to `path` through a temporary file, so a failed write leaves no half file.
-bool write_file(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!(out << text) || !out.flush()) return false;
-  }
-  return std::rename(temporary.c_str(), path.c_str()) == 0;
 }
 
 }  // namespace
@@ -98,10 +86,11 @@ int run_command(const std::vector<std::string>& args) {
     }
   }
   if (!dot_file.empty()) {
-    if (write_file(dot_file, plans::task_tree_dot(*run.trace))) {
+    try {
+      plans::write_file_atomically(dot_file, plans::task_tree_dot(*run.trace));
       std::cout << "task tree: " << dot_file << " (dot -Tpng " << dot_file << " -o tree.png)\n";
-    } else {
-      std::cerr << "rpl run: cannot write " << dot_file << "\n";
+    } catch (const std::exception& e) {
+      std::cerr << "rpl run: " << e.what() << "\n";
       status = 1;
     }
   }

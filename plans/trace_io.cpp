@@ -367,7 +367,10 @@ Trace trace_from_jsonl(std::string_view text, const std::string& file_name) {
 }
 
 void save_trace_file(const Trace& trace, const std::string& path) {
-  std::string text = trace_to_jsonl(trace);  // before touching the disk: it may throw
+  write_file_atomically(path, trace_to_jsonl(trace));  // formatted first: it may throw
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
   std::string temporary = path + ".tmp-" + std::to_string(::getpid());
   {
     FileDescriptor fd(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));

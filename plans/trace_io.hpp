@@ -29,6 +29,8 @@ Trace trace_from_jsonl(std::string_view text, const std::string& file_name);
 // Writes a temporary file beside `path`, flushes it to disk, then renames it over `path`, so
 // an existing file is replaced whole or not at all. Throws TraceFileError.
 void save_trace_file(const Trace& trace, const std::string& path);
+// The same for any text (a task tree's DOT file): whole or not at all. Throws TraceFileError.
+void write_file_atomically(const std::string& path, const std::string& text);
 Trace load_trace_file(const std::string& path);
 
 }  // namespace arplan::plans
