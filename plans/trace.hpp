@@ -19,7 +19,8 @@
 //   fluent        task (id or null), name (sexp), value (sexp)
 //   belief        task, object (sexp), position [x y z], covariance [xx xy yy]
 //   world         event ("location-changed" "navigation-failed" "collision" "object-perceived"
-//                 "grasp-succeeded" "grasp-failed" "object-lifted" "object-put-down"), subject,
+//                 "grasp-succeeded" "grasp-failed" "object-lifted" "object-put-down"
+//                 "action-interrupted"), subject,
 //                 other, reason (strings, "" when absent), pose [x y theta], position [x y z],
 //                 covariance [xx xy yy]
 //

@@ -616,6 +616,7 @@ const std::vector<WorldEventShape>& world_event_shapes() {
       {"grasp-failed", {"subject", "other", "reason"}},
       {"object-lifted", {"subject"}},
       {"object-put-down", {"subject", "position"}},
+      {"action-interrupted", {"subject", "other"}},
   };
   return shapes;
 }

@@ -27,6 +27,7 @@
 //       (collision ?subject ?other) (object-perceived ?object ?position)
 //       (grasp-succeeded ?object ?arm) (grasp-failed ?object ?arm ?reason)
 //       (object-lifted ?object) (object-put-down ?object ?position)
+//       (action-interrupted ?who ?object): robot or an arm, cut short by the plan
 //   (task-location ?t ?pose)  (task-location-designator ?t ?designator)
 //   (goal-object ?t ?object)  (belief ?object ?position ?covariance)
 //   (belief-at ?object ?position ?covariance ?time)

@@ -28,6 +28,7 @@ add_library(arplan_sim_objects OBJECT
   arm_chain.cpp
   bitmap_font.cpp
   collision_scene.cpp
+  interruption.cpp
   manipulation.cpp
   nav_grid.cpp
   map_render.cpp

@@ -1,6 +1,8 @@
 // Arm motions are straight lines in joint space, sampled finely enough (0.08 rad) that no link
-// tunnels through a table top between two collision checks. A failed grasp retracts along the
-// path it came, which was just checked, so the retreat is charged but not re-checked.
+// tunnels through a table top between two collision checks. Each motion advances the clock
+// before it sets the posture it ends in, so a cut-short action can be replayed part-way
+// (interruption.hpp). A failed grasp retracts along the path it came, which was just checked,
+// so the retreat is charged but not re-checked.
 #include "sim/manipulation.hpp"
 
 #include <algorithm>
@@ -140,8 +142,8 @@ std::optional<std::string> move_arm(SimWorld& w, Arm arm, const JointVector& to,
     const double f = static_cast<double>(s) / steps;
     for (int i = 0; i < kArmJoints; ++i) next[i] = from[i] + f * (to[i] - from[i]);
     if (auto hit = arm_collision(w, arm, next, target)) {
-      w.arm(arm).q = q;
       w.advance(joint_travel(from, q) / tm.arm_joint_speed);
+      w.arm(arm).q = q;
       carry_along(w, arm);
       SimEvent e;
       e.kind = EventKind::Collision;
@@ -153,9 +155,10 @@ std::optional<std::string> move_arm(SimWorld& w, Arm arm, const JointVector& to,
     }
     q = next;
   }
+  w.advance(travel / tm.arm_joint_speed);
   w.arm(arm).q = to;
-  w.advance(travel / tm.arm_joint_speed + tm.arm_settle);
   carry_along(w, arm);
+  w.advance(tm.arm_settle);
   return std::nullopt;
 }
 

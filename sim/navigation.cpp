@@ -1,5 +1,7 @@
 // Path following checks the exact base footprint every few centimetres, so a planner bug or an
 // object that moved after the grid was built shows up as a collision event, not a silent pass.
+// Each turn and each drive advances the clock before it sets the pose it ends in, so a
+// cut-short navigation can be replayed part-way (interruption.hpp).
 #include "sim/navigation.hpp"
 
 #include <cmath>
@@ -72,6 +74,7 @@ NavigationResult navigate(SimWorld& w, const Pose2& goal) {
     const double heading = std::atan2(to.y - at.y, to.x - at.x);
     w.advance(std::abs(wrap_angle(heading - at.theta)) / tm.turn_speed);
     at.theta = heading;
+    w.place_robot(at);  // turned in place: the pose a cut-short turn starts its drive from
     const int steps = static_cast<int>(std::ceil(len / kFollowStep));
     for (int s = 1; s <= steps; ++s) {
       const double f = static_cast<double>(s) / steps;

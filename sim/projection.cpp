@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <memory>
 
 #include "plans/plan_runtime.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/fiber.hpp"
+#include "sim/interruption.hpp"
 #include "sim/manipulation.hpp"
 #include "sim/navigation.hpp"
 #include "sim/perception.hpp"
@@ -81,37 +83,58 @@ Arm arm_of(Ctx& cx, Value action) {
   simple_error(cx, message);  // fail never returns
 }
 
+void record_world_event(Ctx& cx, const SimEvent& e) {
+  plans::PlanRuntime::of(cx.rt).record(
+      cx, "world",
+      {{"event", event_kind_name(e.kind)},
+       {"subject", e.subject},
+       {"other", e.other},
+       {"reason", e.reason == Reason::None ? "" : reason_name(e.reason)},
+       {"pose", std::vector<double>{e.pose.x, e.pose.y, e.pose.theta}},
+       {"position", std::vector<double>{e.position.x, e.position.y, e.position.z}},
+       {"covariance", std::vector<double>{e.covariance[0], e.covariance[1], e.covariance[2]}}});
+}
+
 // Brings the world's clock to the plan's, runs `act` on the world, then replays what happened:
 // the plan's clock advances to each world event in turn, which enters the trace at its time,
-// and then to the end of the action.
+// and then to the end of the action. When the plan evaporates the action on the way, the world
+// goes back to where the action had got at that instant, and the robot's belief about its pose
+// follows the base.
 template <typename Act>
-void act_in_time(Ctx& cx, Projection& p, Act act) {
+void act_in_time(Ctx& cx, Projection& p, const Actor& actor, Act act) {
   SimWorld& w = *p.world;
   const double start = plans::plan_time(cx);
   w.advance(start - w.now());
-  const size_t first = w.events().size();
+  ActionRecording recording(w);
   act(w);
+  recording.finish();
   const double end = w.now();
-  std::vector<SimEvent> happened(w.events().begin() + static_cast<long>(first), w.events().end());
-  std::stable_sort(happened.begin(), happened.end(),
-                   [](const SimEvent& a, const SimEvent& b) { return a.time < b.time; });
-  plans::PlanRuntime& plans = plans::PlanRuntime::of(cx.rt);
+  const std::vector<SimEvent> happened = w.take_events();
   auto advance_to = [&](double t) {
     if (t > plans::plan_time(cx)) plans::advance_time(cx, t - plans::plan_time(cx));
   };
-  for (const SimEvent& e : happened) {
-    advance_to(e.time);
-    plans.record(
-        cx, "world",
-        {{"event", event_kind_name(e.kind)},
-         {"subject", e.subject},
-         {"other", e.other},
-         {"reason", e.reason == Reason::None ? "" : reason_name(e.reason)},
-         {"pose", std::vector<double>{e.pose.x, e.pose.y, e.pose.theta}},
-         {"position", std::vector<double>{e.position.x, e.position.y, e.position.z}},
-         {"covariance", std::vector<double>{e.covariance[0], e.covariance[1], e.covariance[2]}}});
+  size_t replayed = 0;
+  // Evaporation comes as an exception out of a wait; it is handled after the catch block,
+  // since nothing may switch fibers inside one.
+  std::exception_ptr cut;
+  try {
+    for (; replayed < happened.size(); ++replayed) {
+      advance_to(happened[replayed].time);
+      record_world_event(cx, happened[replayed]);
+    }
+    advance_to(end);
+  } catch (...) {
+    cut = std::current_exception();
   }
-  advance_to(end);
+  if (!cut) return;
+  recording.cut_short(plans::plan_time(cx),
+                      {happened.begin(), happened.begin() + static_cast<long>(replayed)}, actor);
+  for (const SimEvent& e : w.take_events()) {
+    record_world_event(cx, e);
+    if (e.kind == EventKind::LocationChanged)
+      call(cx, "%set-robot-pose", {number_list(cx.rt, {e.pose.x, e.pose.y, e.pose.theta})});
+  }
+  std::rethrow_exception(cut);
 }
 
 Value navigation(Ctx& cx, Value action) {
@@ -119,7 +142,7 @@ Value navigation(Ctx& cx, Value action) {
   const std::vector<double> g =
       numbers(cx, prop(cx, action, "goal-pose"), 3, 3, "a goal pose (x y theta) of finite numbers");
   NavigationResult r;
-  act_in_time(cx, p, [&](SimWorld& w) { r = navigate(w, {g[0], g[1], g[2]}); });
+  act_in_time(cx, p, {}, [&](SimWorld& w) { r = navigate(w, {g[0], g[1], g[2]}); });
   if (!r.ok())
     fail(cx, "navigation-failure", r.reason,
          std::string("cannot reach (") + std::to_string(g[0]) + " " + std::to_string(g[1]) +
@@ -140,7 +163,7 @@ Value perception(Ctx& cx, Value action) {
   Projection& p = projection_of(cx);
   const std::string query = query_of(cx, prop(cx, action, "object"));
   PerceptionResult r;
-  act_in_time(cx, p, [&](SimWorld& w) { r = perceive(w, query); });
+  act_in_time(cx, p, {std::nullopt, query}, [&](SimWorld& w) { r = perceive(w, query); });
   if (!r.ok() || r.detections.empty())
     fail(cx, "perception-failure", r.ok() ? Reason::NotVisible : r.reason,
          "cannot see " + query + ": " + reason_name(r.ok() ? Reason::NotVisible : r.reason));
@@ -155,6 +178,8 @@ Value perception(Ctx& cx, Value action) {
   return rt.list({rt.keyword("name"), Value::object(rt.intern(nearest->object)),
                   rt.keyword("position"), cx.sp[-2], rt.keyword("covariance"), cx.sp[-1]});
 }
+
+std::string held_by(Projection& p, Arm arm) { return p.world->arm(arm).holding; }
 
 [[noreturn]] void manipulation_failed(Ctx& cx, const char* what, const ManipulationResult& r) {
   fail(cx, "manipulation-failure", r.reason,
@@ -174,17 +199,19 @@ Value manipulation(Ctx& cx, Value action) {
     Value position = call(cx, "getf", {data, cx.rt.keyword("position")});
     if (position.is_nil()) simple_error(cx, "grasp: " + name + " has not been perceived");
     const std::vector<double> e = numbers(cx, position, 2, 3, "a position (x y z)");
-    act_in_time(cx, p, [&](SimWorld& w) {
+    act_in_time(cx, p, {arm, name}, [&](SimWorld& w) {
       r = reach_and_grasp(w, arm, name, {e[0], e[1], e.size() > 2 ? e[2] : 0.0});
     });
     if (!r.ok()) manipulation_failed(cx, "grasping", r);
   } else if (type == "lift") {
-    act_in_time(cx, p, [&](SimWorld& w) { r = lift(w, arm); });
+    act_in_time(cx, p, {arm, held_by(p, arm)}, [&](SimWorld& w) { r = lift(w, arm); });
     if (!r.ok()) manipulation_failed(cx, "lifting", r);
   } else if (type == "put-down") {
     const std::vector<double> at =
         numbers(cx, prop(cx, action, "position"), 2, 3, "a position (x y) on a table");
-    act_in_time(cx, p, [&](SimWorld& w) { r = put_down(w, arm, {at[0], at[1]}); });
+    act_in_time(cx, p, {arm, held_by(p, arm)}, [&](SimWorld& w) {
+      r = put_down(w, arm, {at[0], at[1]});
+    });
     if (!r.ok()) manipulation_failed(cx, "putting down", r);
   } else {
     type_error(cx, prop(cx, action, "type"), "a manipulation action type: grasp, lift or put-down");

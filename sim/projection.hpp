@@ -13,7 +13,10 @@
 //                 (an action (type lift) (arm A)); (an action (type put-down) (arm A)
 //                 (position (X Y)))
 // A failure signals navigation-failure, perception-failure or manipulation-failure, each with
-// the reason (:reason ik-failure, collision, missed-object, no-path, ...).
+// the reason (:reason ik-failure, collision, missed-object, no-path, ...). An action the plan
+// evaporates (a pursue, a deadline) stops in the world at that instant (interruption.hpp): the
+// trace gets a location-changed where the base stopped, which *robot-pose* then holds too, and
+// an action-interrupted for the base or the arm.
 #pragma once
 
 #include <cstdint>

@@ -18,7 +18,9 @@ enum class EventKind {
   GraspSucceeded,    // subject picked up by arm `other`
   GraspFailed,       // subject not picked up by arm `other`; reason says why
   ObjectLifted,
-  ObjectPutDown,  // subject now stands at `position`
+  ObjectPutDown,      // subject now stands at `position`
+  ActionInterrupted,  // subject ("robot" or an arm) stopped part-way, acting on `other`; the
+                      // gripper of an arm at `position`
 };
 
 const char* event_kind_name(EventKind k);

@@ -70,6 +70,8 @@ const char* event_kind_name(EventKind k) {
       return "object-lifted";
     case EventKind::ObjectPutDown:
       return "object-put-down";
+    case EventKind::ActionInterrupted:
+      return "action-interrupted";
   }
   return "unknown";
 }
@@ -130,6 +132,18 @@ void SimWorld::reset(uint64_t seed) {
   for (Arm a : {Arm::Left, Arm::Right}) arm(a) = {home_posture(robot_spec(), a), ""};
   robot_ = spec_.robot_start;
   scene_.move_cylinder(base_id_, {robot_.x, robot_.y, 0});
+}
+
+void SimWorld::restore(const WorldState& s, double time) {
+  clock_ = time;
+  robot_ = s.robot;
+  scene_.move_cylinder(base_id_, {robot_.x, robot_.y, 0});
+  arms_ = s.arms;
+  cups_ = s.cups;
+  for (const CupState& c : cups_) {
+    scene_.move_cylinder(c.scene_id, {c.position.x, c.position.y, c.position.z});
+    scene_.set_enabled(c.scene_id, !c.held_by);
+  }
 }
 
 void SimWorld::emit(SimEvent e) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/collision_scene.hpp"
@@ -36,6 +37,19 @@ struct ArmState {
   std::string holding;  // a cup's name, or ""
 };
 
+// What the process modules change: the base's pose, the arms and the cups.
+struct WorldState {
+  Pose2 robot;
+  std::array<ArmState, 2> arms;
+  std::vector<CupState> cups;
+};
+
+// The state the world was in when its clock was at `time` (see SimWorld::note_keyframes).
+struct Keyframe {
+  double time;
+  WorldState state;
+};
+
 // Collision classes the base must stay clear of.
 constexpr ClassMask kBaseObstacles = mask_of(ObjectClass::Wall) | mask_of(ObjectClass::Table) |
                                      mask_of(ObjectClass::Obstacle) | mask_of(ObjectClass::Cup);
@@ -59,9 +73,23 @@ class SimWorld {
   const PerceptionModel& perception_model() const { return perception_; }
 
   double now() const { return clock_; }
-  void advance(double seconds) { clock_ += seconds; }
+  // The process modules advance the clock over a motion first and then set the state it ends
+  // in, so noting the state at each advance traces the motion (interruption.hpp).
+  void advance(double seconds) {
+    if (keyframes_) keyframes_->push_back({clock_, state()});
+    clock_ += seconds;
+  }
+  // While `into` is set, every advance appends the state the world is in to it.
+  void note_keyframes(std::vector<Keyframe>* into) { keyframes_ = into; }
   const std::vector<SimEvent>& events() const { return events_; }
   void emit(SimEvent e);
+  // Empties the event log, handing over what it held.
+  std::vector<SimEvent> take_events() { return std::exchange(events_, {}); }
+
+  WorldState state() const { return {robot_, arms_, cups_}; }
+  // Puts the world in `s` at `time`, with the collision scene to match. The robot, the arms
+  // and the cups are taken as given, unchecked: `s` is a state the world was in.
+  void restore(const WorldState& s, double time);
 
   Pose2 robot_pose() const { return robot_; }
   // Puts the base at `pose` without driving there (the learning scenario starts this way).
@@ -84,6 +112,7 @@ class SimWorld {
   CollisionScene& scene() { return scene_; }
   const CollisionScene& scene() const { return scene_; }
   RobotKinematics& kinematics() { return kinematics_; }
+  const RobotKinematics& kinematics() const { return kinematics_; }
   std::mt19937_64& rng() { return rng_; }
   // The inflated occupancy grid of the static world, built on first use.
   const NavGrid& nav_grid();
@@ -101,6 +130,7 @@ class SimWorld {
   Pose2 robot_;
   int base_id_ = -1;
   double clock_ = 0;
+  std::vector<Keyframe>* keyframes_ = nullptr;
   std::vector<SimEvent> events_;
   std::mt19937_64 rng_;
 };

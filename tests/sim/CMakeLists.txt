@@ -12,6 +12,8 @@ add_executable(sim_tests
   sweep_test.cpp
   sim_command_test.cpp
   projection_test.cpp
+  interruption_test.cpp
+  projection_interruption_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE arplan_sim GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
