@@ -2,6 +2,9 @@
 // grasps take about 48 s, with one navigation and two grasps about 32 s, whatever their spacing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "sim/manipulation.hpp"
 #include "sim/navigation.hpp"
 #include "sim/perception.hpp"
@@ -49,18 +52,35 @@ double one_navigation(double separation, uint64_t seed) {
   return w.now();
 }
 
+// Prints the range of durations measured, so the test's output is where the figures are read
+// (sim/README.md quotes none), and records it in the test's XML report.
+void report(const char* what, double lo, double hi, double paper) {
+  char line[160];
+  std::snprintf(line, sizeof line, "%.2f-%.2f s (the paper: %.0f s)", lo, hi, paper);
+  std::printf("[ figures  ] %s: %s\n", what, line);
+  ::testing::Test::RecordProperty(what, line);
+}
+
 TEST(TimeModel, TwoCupsTakeAboutFortyEightSecondsWithTwoNavigations) {
+  double lo = 1e9, hi = 0;
   for (double sep : {0.20, 0.30, 0.40, 0.45}) {
     const double t = two_navigations(sep, 3);
     EXPECT_NEAR(t, 48.0, 3.0) << "cups " << sep << " m apart";
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
   }
+  report("two cups 0.20-0.45 m apart, a navigation for each", lo, hi, 48);
 }
 
 TEST(TimeModel, TwoCupsTakeAboutThirtyTwoSecondsFromOnePlace) {
+  double lo = 1e9, hi = 0;
   for (double sep : {0.20, 0.30, 0.40}) {
     const double t = one_navigation(sep, 3);
     EXPECT_NEAR(t, 32.0, 3.0) << "cups " << sep << " m apart";
+    lo = std::min(lo, t);
+    hi = std::max(hi, t);
   }
+  report("two cups 0.20-0.40 m apart, one navigation for both", lo, hi, 32);
 }
 
 TEST(TimeModel, NavigationChargesOverheadTurnsAndDistance) {
