@@ -4,12 +4,14 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 
 #include "sim/map_render.hpp"
@@ -63,6 +65,7 @@ double parse_number(const std::string& s, const std::string& what) {
   if (ec != std::errc() || p != b + s.size()) {
     throw UsageError(what + ": '" + s + "' is not a number");
   }
+  if (!std::isfinite(v)) throw UsageError(what + ": '" + s + "' is not a finite number");
   return v;
 }
 
@@ -106,6 +109,43 @@ uint64_t parse_seed(const Flags& f) {
   return v;
 }
 
+// A position on the command line that the world cannot have. Reported as a bad world file's
+// faults are, naming the option: exit status 1, and nothing written.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string point_text(Vec2 p) {
+  std::ostringstream s;
+  s << "(" << p.x << ", " << p.y << ")";
+  return s.str();
+}
+
+// The world as the learning scenario sees it: `cup` (the first cup when empty) at `at`, the
+// other cups taken away, checked by the world file's own rules.
+WorldSpec with_cup_at(const WorldSpec& world, const std::string& cup, Vec2 at,
+                      const std::string& option) {
+  WorldSpec w = world;
+  auto it = std::find_if(w.cups.begin(), w.cups.end(),
+                         [&](const Cup& c) { return cup.empty() || c.name == cup; });
+  if (it == w.cups.end()) return w;  // the scenario says there is no such cup
+  it->position = at;
+  w.cups = {*it};
+  for (const WorldFault& f : validate(w))
+    if (f.object == it->name) throw InputError(option + ": " + f.message);
+  return w;
+}
+
+// A pose the base could stand at: on the floor, clear of walls, tables, obstacles and cups.
+void check_base_pose(const SimWorld& w, Vec2 p, const std::string& option,
+                     const std::string& what) {
+  if (!w.on_floor(p))
+    throw InputError(option + ": " + what + " " + point_text(p) + " is not on the room's floor");
+  if (auto hit = w.base_collision({p.x, p.y, 0}))
+    throw InputError(option + ": " + what + " " + point_text(p) + " would stand inside '" +
+                     w.scene().name(*hit) + "'");
+}
+
 nlohmann::json pose_json(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
 
 int scenario(const std::vector<std::string>& args, std::ostream& out) {
@@ -120,8 +160,16 @@ int scenario(const std::vector<std::string>& args, std::ostream& out) {
   in.cup_estimate = f.count("--estimate") ? parse_point(f, "--estimate") : in.cup_true;
   in.arm = parse_arm(f);
   in.seed = parse_seed(f);
-  const WorldSpec world = load_world_file(world_path);
   const std::string cup = f.count("--cup-name") ? f.at("--cup-name") : "";
+  const WorldSpec world =
+      with_cup_at(load_world_file(world_path), cup, in.cup_true, "--cup " + need(f, "--cup"));
+  {
+    const SimWorld w(world, 0);
+    check_base_pose(w, {in.robot.x, in.robot.y}, "--robot " + need(f, "--robot"), "the robot at");
+    if (!w.on_floor(in.cup_estimate))
+      throw InputError("--estimate " + f.at("--estimate") + ": the estimate " +
+                       point_text(in.cup_estimate) + " is not in the room");
+  }
   const ScenarioOutcome o = execute_scenario(world, in, cup);
   nlohmann::json j = {{"success", o.success},
                       {"reason", reason_name(o.reason)},
@@ -166,7 +214,8 @@ int sweep(const std::vector<std::string>& args, std::ostream& out, std::ostream&
     }
   }
   if (f.count("--cup-name")) rq.cup_name = f.at("--cup-name");
-  const WorldSpec world = load_world_file(world_path);
+  const WorldSpec world =
+      with_cup_at(load_world_file(world_path), rq.cup_name, rq.cup, "--cup " + need(f, "--cup"));
   const bool tty = &err == &std::cerr && ::isatty(STDERR_FILENO);
   SweepProgress progress;
   if (tty) progress = [&err](int done, int total) { progress_bar(err, done, total); };
@@ -208,6 +257,7 @@ int render(const std::vector<std::string>& args, std::ostream& out, std::ostream
   std::vector<Vec2> path;
   if (goal) {
     SimWorld w(world, 1);
+    check_base_pose(w, {goal->x, goal->y}, "--path " + f.at("--path"), "the goal");
     const NavPlan plan = plan_path(w, *goal);
     j["path_reason"] = reason_name(plan.reason);
     j["path_length"] = plan.length;
@@ -243,6 +293,9 @@ int run_sim_command(const std::vector<std::string>& args, std::ostream& out, std
   } catch (const UsageError& e) {
     err << "sim: " << e.what() << "\n" << kUsage;
     return 2;
+  } catch (const InputError& e) {
+    err << "sim " << args[0] << ": " << e.what() << "\n";
+    return 1;
   } catch (const WorldFileError& e) {
     err << e.what() << "\n";
     return 1;

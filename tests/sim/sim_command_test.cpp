@@ -37,13 +37,32 @@ TEST(SimCommand, ScenarioPrintsOneJsonResult) {
 }
 
 TEST(SimCommand, ScenarioReportsAFailureAsAResultNotAnError) {
-  const CommandRun r = run({"scenario", "--world", testing::kitchen_path(), "--robot", "-0.2,0.3",
+  // A pose the base can stand at, too far from the cup for the arm.
+  const CommandRun r = run({"scenario", "--world", testing::kitchen_path(), "--robot", "-0.2,-0.9",
                             "--cup", "-0.2,0.1", "--arm", "right"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j.at("success").get<bool>());
-  EXPECT_EQ(j.at("reason"), "blocked");
-  EXPECT_EQ(j.at("collided_with"), "table-1");
+  EXPECT_EQ(j.at("reason"), "ik-failure");
+}
+
+TEST(SimCommand, APositionTheWorldCannotHaveIsAnErrorLikeABadWorldFiles) {
+  const CommandRun inside = run({"scenario", "--world", testing::kitchen_path(), "--robot",
+                                 "-0.2,0.3", "--cup", "-0.2,0.1", "--arm", "right"});
+  EXPECT_EQ(inside.code, 1);
+  EXPECT_EQ(inside.out, "");
+  EXPECT_EQ(inside.err,
+            "sim scenario: --robot -0.2,0.3: the robot at (-0.2, 0.3) would stand inside "
+            "'table-1'\n");
+  const auto png = (std::filesystem::temp_directory_path() / "arplan-off-table.png").string();
+  const CommandRun off = run(
+      {"sweep", "--world", testing::kitchen_path(), "--cup", "9,9", "--arm", "left", "--png", png});
+  EXPECT_EQ(off.code, 1);
+  EXPECT_EQ(off.out, "");
+  EXPECT_EQ(off.err,
+            "sim sweep: --cup 9,9: cup 'cup-1' is off its support 'table-1' at (9.000000, "
+            "9.000000)\n");
+  EXPECT_FALSE(std::filesystem::exists(png));
 }
 
 TEST(SimCommand, SweepWritesPngAndCsv) {
@@ -111,20 +130,21 @@ TEST(SimCommand, ABadWorldFileIsReportedWithItsPosition) {
   std::filesystem::remove(path);
 }
 
-TEST(SimCommand, NanAndHugeNumbersGiveResultsNotCrashes) {
+TEST(SimCommand, NanAndHugeNumbersAreClearErrorsNotCrashes) {
   const CommandRun not_a_number =
       run({"scenario", "--world", testing::kitchen_path(), "--robot", "nan,0", "--cup", "0,0.1"});
-  ASSERT_EQ(not_a_number.code, 0) << not_a_number.err;
-  EXPECT_EQ(nlohmann::json::parse(not_a_number.out).at("reason"), "invalid-input");
+  EXPECT_EQ(not_a_number.code, 2);
+  EXPECT_NE(not_a_number.err.find("--robot: 'nan' is not a finite number"), std::string::npos)
+      << not_a_number.err;
   const CommandRun far =
       run({"scenario", "--world", testing::kitchen_path(), "--robot", "1e300,0", "--cup", "0,0.1"});
-  ASSERT_EQ(far.code, 0) << far.err;
-  EXPECT_EQ(nlohmann::json::parse(far.out).at("reason"), "out-of-bounds");
-  const CommandRun path = run({"render", "--world", testing::kitchen_path(), "--png",
-                               (std::filesystem::temp_directory_path() / "arplan-nan.png").string(),
-                               "--path", "nan,nan"});
-  EXPECT_EQ(path.code, 0);
-  EXPECT_EQ(nlohmann::json::parse(path.out).at("path_reason"), "invalid-input");
+  EXPECT_EQ(far.code, 1);
+  EXPECT_NE(far.err.find("is not on the room's floor"), std::string::npos) << far.err;
+  const auto png = (std::filesystem::temp_directory_path() / "arplan-nan.png").string();
+  const CommandRun path =
+      run({"render", "--world", testing::kitchen_path(), "--png", png, "--path", "nan,nan"});
+  EXPECT_EQ(path.code, 2);
+  EXPECT_FALSE(std::filesystem::exists(png));
 }
 
 }  // namespace
