@@ -1,13 +1,17 @@
 // The plan layer's figures against issue 5's targets, each beside a peer measured in the same
 // process (absolute times drift on a shared machine):
-//   - projecting pick-two-cups, as a multiple of real time (simulated seconds per wall second),
-//     beside the same navigate/perceive/grasp/lift calls made on the simulator directly;
+//   - projecting pick-two-cups, as a multiple of real time (simulated seconds per CPU second),
+//     beside the same navigate/perceive/grasp/lift calls made on the simulator directly, both
+//     warmed up alike and timed in alternating rounds;
 //   - 10,000 tasks in one par, beside 10,000 bare fibers and 10,000 calls of the same closure;
 //   - how many scheduler steps pass between a fluent's change and its waiter's wake-up.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
@@ -45,21 +49,35 @@ struct Lisp {
   Interpreter lisp;
 };
 
+// CPU time of this thread, which other users of the shared machine do not inflate.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// CPU seconds per call of `f`, over `calls` calls.
+template <typename F>
+double cpu_per_call(int calls, F f) {
+  const double t0 = thread_cpu_seconds();
+  for (int i = 0; i < calls; ++i) f();
+  return (thread_cpu_seconds() - t0) / calls;
+}
+
+double median(std::vector<double> xs) {
+  std::sort(xs.begin(), xs.end());
+  return xs[xs.size() / 2];
+}
+
 void projection_speed(const sim::WorldSpec& world) {
   Lisp l;
   sim::install_projection(l.lisp.runtime(), world, 1);
   l.lisp.load_file(pick_two_cups_file());
-  l.lisp.eval("(pick-two-cups)");  // warm up: first calls analyse the library's functions
-  const int runs = 200;
-  auto t0 = Clock::now();
-  for (int i = 0; i < runs; ++i) l.lisp.eval("(pick-two-cups)");
-  const double plan_wall = seconds_since(t0) / runs;
-  const double simulated = plans::PlanRuntime::of(l.lisp.runtime()).scheduler().now();
+  auto plan = [&] { l.lisp.eval("(pick-two-cups)"); };
 
   // The peer: the same actions on the simulator alone, with no plan layer.
   sim::SimWorld w(world, 1);
-  t0 = Clock::now();
-  for (int i = 0; i < runs; ++i) {
+  auto peer = [&] {
     w.reset(1);
     for (auto [cup, arm, dx] :
          {std::tuple{"cup-1", sim::Arm::Left, 0.15}, std::tuple{"cup-2", sim::Arm::Right, -0.15}}) {
@@ -69,15 +87,33 @@ void projection_speed(const sim::WorldSpec& world) {
       sim::reach_and_grasp(w, arm, cup, close);
       sim::lift(w, arm);
     }
+  };
+  // Both warm up alike, untimed: the plan side analyses the library's functions, and each
+  // side's world builds its navigation grid on its first navigation.
+  plan();
+  peer();
+  const double simulated = plans::PlanRuntime::of(l.lisp.runtime()).scheduler().now();
+
+  // Rounds alternate, so that both sides see the machine's load alike; each ratio is one
+  // round's.
+  const int rounds = 7, calls = 100;
+  std::vector<double> plan_s, peer_s, ratio;
+  for (int r = 0; r < rounds; ++r) {
+    plan_s.push_back(cpu_per_call(calls, plan));
+    peer_s.push_back(cpu_per_call(calls, peer));
+    ratio.push_back(plan_s.back() / peer_s.back());
   }
-  const double sim_wall = seconds_since(t0) / runs;
-  const double speed = simulated / plan_wall;
-  std::printf("projecting pick-two-cups (%d runs, 1 thread):\n", runs);
+  const double plan_cpu = median(plan_s), speed = simulated / plan_cpu;
+  std::printf("projecting pick-two-cups (CPU time, median of %d rounds of %d runs, 1 thread):\n",
+              rounds, calls);
   std::printf("  %.1f s simulated in %.2f ms: %.0fx faster than real time   target >= 1000x  %s\n",
-              simulated, plan_wall * 1e3, speed, verdict(speed >= 1000));
+              simulated, plan_cpu * 1e3, speed, verdict(speed >= 1000));
   std::printf(
-      "  peer, the same actions on the simulator alone: %.2f ms (plan layer adds %.2fx)\n\n",
-      sim_wall * 1e3, plan_wall / sim_wall);
+      "  peer, the same actions on the simulator alone: %.3f ms (%.3f-%.3f)\n"
+      "  the plan layer costs %.2fx the peer (rounds %.2f-%.2f)\n\n",
+      median(peer_s) * 1e3, *std::min_element(peer_s.begin(), peer_s.end()) * 1e3,
+      *std::max_element(peer_s.begin(), peer_s.end()) * 1e3, median(ratio),
+      *std::min_element(ratio.begin(), ratio.end()), *std::max_element(ratio.begin(), ratio.end()));
 }
 
 void ten_thousand_tasks() {
