@@ -42,6 +42,7 @@ Eigen::Vector3d gripper(const SimWorld& w, const WorldState& s, Arm arm) {
 
 WorldState state_at(const SimWorld& w, const std::vector<Keyframe>& frames, double t,
                     bool through) {
+  if (frames.empty()) return w.state();
   auto reached = [&](const Keyframe& k) { return through ? k.time <= t : k.time < t; };
   size_t k = 0;
   while (k + 1 < frames.size() && reached(frames[k + 1])) ++k;

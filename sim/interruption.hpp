@@ -50,7 +50,8 @@ class ActionRecording {
   bool noting_ = true;
 };
 
-// The state the recorded motion had at time `t`; `through` counts what happened at `t` itself.
+// The state the recorded motion had at time `t` (the world's own with nothing recorded);
+// `through` counts what happened at `t` itself.
 WorldState state_at(const SimWorld& world, const std::vector<Keyframe>& frames, double t,
                     bool through);
 
