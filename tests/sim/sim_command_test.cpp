@@ -55,6 +55,7 @@ TEST(SimCommand, APositionTheWorldCannotHaveIsAnErrorLikeABadWorldFiles) {
             "sim scenario: --robot -0.2,0.3: the robot at (-0.2, 0.3) would stand inside "
             "'table-1'\n");
   const auto png = (std::filesystem::temp_directory_path() / "arplan-off-table.png").string();
+  std::filesystem::remove(png);
   const CommandRun off = run(
       {"sweep", "--world", testing::kitchen_path(), "--cup", "9,9", "--arm", "left", "--png", png});
   EXPECT_EQ(off.code, 1);
@@ -141,6 +142,7 @@ TEST(SimCommand, NanAndHugeNumbersAreClearErrorsNotCrashes) {
   EXPECT_EQ(far.code, 1);
   EXPECT_NE(far.err.find("is not on the room's floor"), std::string::npos) << far.err;
   const auto png = (std::filesystem::temp_directory_path() / "arplan-nan.png").string();
+  std::filesystem::remove(png);
   const CommandRun path =
       run({"render", "--world", testing::kitchen_path(), "--png", png, "--path", "nan,nan"});
   EXPECT_EQ(path.code, 2);
