@@ -1,24 +1,26 @@
-# The rpl program's command line: exit statuses, -e, and running a file in the sandbox.
-add_test(NAME cli.eval_prints_value COMMAND rpl -e "(loop for i below 5 collect (* i i))")
-set_tests_properties(cli.eval_prints_value PROPERTIES PASS_REGULAR_EXPRESSION "^\\(0 1 4 9 16\\)")
+# The rpl program's command line: exit statuses, -e, and running a file in the sandbox. Each
+# single-command test runs through expect_exit.sh, which checks the exact exit status as well
+# as the output.
+set(expect_exit ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
+add_test(NAME cli.eval_prints_value
+         COMMAND ${expect_exit} 0 "^\\(0 1 4 9 16\\)$" $<TARGET_FILE:rpl>
+                 -e "(loop for i below 5 collect (* i i))")
 
-add_test(NAME cli.usage_error_exits_2 COMMAND rpl --no-such-flag)
-set_tests_properties(cli.usage_error_exits_2 PROPERTIES WILL_FAIL TRUE)
-add_test(NAME cli.usage_error_names_the_flag COMMAND rpl --no-such-flag)
-set_tests_properties(cli.usage_error_names_the_flag PROPERTIES
-                     PASS_REGULAR_EXPRESSION "unknown option --no-such-flag")
+add_test(NAME cli.usage_error_exits_2 COMMAND ${expect_exit} 2 "" $<TARGET_FILE:rpl> --no-such-flag)
+add_test(NAME cli.usage_error_names_the_flag
+         COMMAND ${expect_exit} 2 "unknown option --no-such-flag" $<TARGET_FILE:rpl> --no-such-flag)
 
 add_test(NAME cli.sandbox_runs_the_named_file
-         COMMAND rpl --sandbox ${PROJECT_SOURCE_DIR}/examples/first-steps.rpl)
-set_tests_properties(cli.sandbox_runs_the_named_file PROPERTIES
-                     PASS_REGULAR_EXPRESSION "recovered: no cup named cup-9 on the table")
+         COMMAND ${expect_exit} 0 "recovered: no cup named cup-9 on the table" $<TARGET_FILE:rpl>
+                 --sandbox ${PROJECT_SOURCE_DIR}/examples/first-steps.rpl)
 
-add_test(NAME cli.sandbox_keeps_lisp_from_files COMMAND rpl --sandbox -e "(load \"/etc/hostname\")")
-set_tests_properties(cli.sandbox_keeps_lisp_from_files PROPERTIES
-                     PASS_REGULAR_EXPRESSION "file access is disabled")
+add_test(NAME cli.sandbox_keeps_lisp_from_files
+         COMMAND ${expect_exit} 1 "file access is disabled" $<TARGET_FILE:rpl> --sandbox
+                 -e "(load \"/etc/hostname\")")
 
-add_test(NAME cli.step_budget_flag COMMAND rpl --max-steps 1000 -e "(loop)")
-set_tests_properties(cli.step_budget_flag PROPERTIES PASS_REGULAR_EXPRESSION "step budget exhausted")
+add_test(NAME cli.step_budget_flag
+         COMMAND ${expect_exit} 1 "step budget exhausted" $<TARGET_FILE:rpl> --max-steps 1000
+                 -e "(loop)")
 
 if(ARPLAN_BUILD_SIM)
   add_test(NAME cli.sim_commands
