@@ -9,6 +9,7 @@ add_library(arplan_runtime STATIC
   eval.cpp
   fiber.cpp
   heap.cpp
+  libraries.cpp
   printer.cpp
   reader.cpp
   runtime.cpp

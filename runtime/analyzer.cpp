@@ -3,6 +3,7 @@
 // whole top-level form has been seen, so accesses are recorded and resolved at the end.
 #include "runtime/analyzer.hpp"
 
+#include "runtime/libraries.hpp"
 #include "runtime/node_types.hpp"
 #include "runtime/printer.hpp"
 
@@ -40,6 +41,22 @@ void Analyzer::keep(Value v) {
   if (!v.is_object()) return;
   roots_.push_back(v);
   if (current_code_) current_code_->constants.push_back(v);
+}
+
+// The expander runs as a call from the form it expands, so that an error inside it (a macro
+// of a library's, say) is reported at that form.
+Value Analyzer::expand(Value expander, Value form) {
+  Value* base = cx_.sp;
+  cx_.push(expander);
+  cx_.push(form);
+  SourcePos site = pos_;
+  Value expansion = apply_function(cx_, base, 1, &site);
+  cx_.sp = base;
+  return expansion;
+}
+
+Symbol* Analyzer::global(Symbol* name, bool macro) const {
+  return rt_.libraries().resolve(pos_.file, name, macro);
 }
 
 Node* Analyzer::constant(Value v) {
@@ -109,7 +126,7 @@ Node* Analyzer::analyze_symbol(Value form) {
   if (s->value.is_unbound()) rt_.load_deferred(cx_);
   if (s->is_constant() && !s->value.is_unbound()) return constant(s->value);
   auto* n = make<GlobalRefNode>();
-  n->symbol = s;
+  n->symbol = global(s);
   return n;
 }
 
@@ -152,8 +169,9 @@ Node* Analyzer::analyze_compound(Value form) {
     bool lexical = lookup(op, &ignored) != nullptr;
     if (!lexical && s->special_form) return analyze_special(s->special_form, form);
     if (!lexical && s->value.is_unbound() && !is_function(s->macro)) rt_.load_deferred(cx_);
-    if (!lexical && is_function(s->macro)) {
-      Value expansion = cx_.call(s->macro, {form});
+    Symbol* meant = global(s, true);
+    if (!lexical && is_function(meant->macro)) {
+      Value expansion = expand(meant->macro, form);
       keep(expansion);
       return analyze(expansion);
     }
@@ -178,7 +196,7 @@ Node* Analyzer::analyze_call(Value form) {
       }
       if (Node* prim = maybe_primitive(op.as<Symbol>(), args)) return prim;
       auto* n = make<GlobalCallNode>();
-      n->symbol = op.as<Symbol>();
+      n->symbol = global(op.as<Symbol>());
       for (Value p = args; p.is_cons(); p = cdr(p)) n->args.push_back(analyze(car(p)));
       return n;
     }

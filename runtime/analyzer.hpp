@@ -92,6 +92,9 @@ class Analyzer {
   Node* analyze_function(Value form);
   Node* maybe_primitive(Symbol* s, Value args);
 
+  Value expand(Value expander, Value form);  // runs a macro's expander on form
+  // The global `name` means where it appears (LispLibraries::resolve).
+  Symbol* global(Symbol* name, bool macro = false) const;
   void parse_lambda_list(Value list, LambdaList& out, bool destructuring);
   void parse_param(Value spec, Param& out, bool destructuring, bool optional_like, bool is_key);
   BindTarget new_binding(Value symbol);  // a variable added to the current scope

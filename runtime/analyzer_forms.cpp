@@ -138,7 +138,7 @@ Node* Analyzer::analyze_function(Value name) {
   VarAccess access;
   if (lookup(name, &access)) return variable_ref(access);
   auto* node = make<FunctionRefNode>();
-  node->symbol = name.as<Symbol>();
+  node->symbol = global(name.as<Symbol>());
   return node;
 }
 

@@ -4,6 +4,7 @@
 #include "runtime/analyzer.hpp"
 #include "runtime/eval.hpp"
 #include "runtime/fiber.hpp"
+#include "runtime/libraries.hpp"
 #include "runtime/node_types.hpp"
 #include "runtime/printer.hpp"
 
@@ -65,18 +66,17 @@ Value native_macro_function(Ctx& cx, const Value* args, int) {
   return as_symbol(cx, args[0])->macro;
 }
 
+// The definitions go through LispLibraries, which decides between a deferred library and the
+// user when both define a name.
 Value native_defmacro(Ctx& cx, const Value* args, int) {
-  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
-  Symbol* s = as_symbol(cx, args[0]);
-  s->macro = args[1];
+  cx.rt.libraries().define_macro(cx, as_symbol(cx, args[0]), args[1]);
   return args[0];
 }
 
 Value native_defun(Ctx& cx, const Value* args, int) {
-  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
   Symbol* s = as_symbol(cx, args[0]);
   if (s->is_constant()) simple_error(cx, "defun: cannot redefine the constant " + s->name);
-  s->value = args[1];
+  cx.rt.libraries().define_function(cx, s, args[1]);
   return args[0];
 }
 
@@ -86,12 +86,15 @@ Value native_proclaim_special(Ctx& cx, const Value* args, int) {
 }
 
 Value native_defparameter(Ctx& cx, const Value* args, int) {
-  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
   Symbol* s = as_symbol(cx, args[0]);
   if (s->is_constant()) simple_error(cx, "cannot redefine the constant " + s->name);
   s->flags |= Symbol::kSpecial;
-  s->value = args[1];
+  cx.rt.libraries().define_variable(cx, s, args[1]);
   return args[0];
+}
+
+Value native_defvar_assigns_p(Ctx& cx, const Value* args, int) {
+  return t_or_nil(cx, cx.rt.libraries().defvar_assigns(cx, as_symbol(cx, args[0])));
 }
 
 Value native_defconstant(Ctx& cx, const Value* args, int) {
@@ -219,7 +222,9 @@ Value native_warn(Ctx& cx, const Value* args, int nargs) {
 }
 
 Value native_define_condition_type(Ctx& cx, const Value* args, int) {
-  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
+  // Code names condition types by quoted symbols, which no library can keep apart from the
+  // user's: the deferred libraries load first, so that a type of the user's replaces theirs.
+  cx.rt.load_deferred(cx);
   Symbol* name = as_symbol(cx, args[0]);
   std::vector<Symbol*> parents;
   for (Value p = args[1]; p.is_cons(); p = cdr(p)) {
@@ -351,6 +356,8 @@ void install_evaluator(Runtime& rt) {
                    "Makes a symbol a special variable.");
   rt.define_native("%defparameter", native_defparameter, 2,
                    "Makes a symbol special and sets its global value.");
+  rt.define_native("%defvar-assigns-p", native_defvar_assigns_p, 1,
+                   "Whether defvar should set the symbol's value (see LispLibraries).");
   rt.define_native("%defconstant", native_defconstant, 2, "Defines a constant.");
   rt.define_native("values", native_values, Arity::at_least(0),
                    "(values a b ...) returns several values.");

@@ -1,9 +1,12 @@
 // Making, signalling and reporting conditions. A report reads
 //   plan.rpl:3:5: error: unbound variable: cup
 //     at pick (plan.rpl:9:3)
-// with one line per Lisp frame, innermost first.
+// with one line per Lisp frame, innermost first. The position is the user's: an error raised
+// inside a library's Lisp (the prelude, the plan layer) names the innermost call from the
+// user's code, and the backtrace still shows the library's frames.
 #include "runtime/errors.hpp"
 
+#include "runtime/libraries.hpp"
 #include "runtime/printer.hpp"
 
 #if defined(ARPLAN_ASAN)
@@ -63,6 +66,7 @@ Value make_condition(Ctx& cx, Value type, std::string message, Value slots) {
       c->pos = *cx.frames[i].call_site;
       break;
     }
+  c->pos = cx.rt.libraries().user_position(cx, c->pos);
   return cv;
 }
 
@@ -89,7 +93,7 @@ void signal_error(Ctx& cx, Symbol* type, std::string message) {
 
 void signal_error_at(Ctx& cx, const SourcePos& pos, Symbol* type, std::string message) {
   Value c = make_condition(cx, Value::object(type), std::move(message));
-  if (pos.known()) c.as<Condition>()->pos = pos;
+  if (pos.known()) c.as<Condition>()->pos = cx.rt.libraries().user_position(cx, pos);
   throw_condition(cx, c);
 }
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "runtime/analyzer.hpp"
+#include "runtime/libraries.hpp"
 #include "runtime/node_types.hpp"
 #include "runtime/printer.hpp"
 #include "runtime/reader.hpp"
@@ -339,8 +340,9 @@ Value eval_form(Ctx& cx, Value form) {
   return r;
 }
 
-Value eval_source(Ctx& cx, std::string_view text, std::string_view file) {
-  Reader reader(cx, text, file);
+namespace {
+
+Value eval_all(Ctx& cx, Reader& reader) {
   Value result;
   Value* mark = cx.sp;
   cx.push(result);
@@ -357,6 +359,18 @@ Value eval_source(Ctx& cx, std::string_view text, std::string_view file) {
   result = *mark;
   cx.sp = mark;
   return result;
+}
+
+}  // namespace
+
+Value eval_source(Ctx& cx, std::string_view text, std::string_view file) {
+  Reader reader(cx, text, file);
+  return eval_all(cx, reader);
+}
+
+Value eval_library_source(Ctx& cx, std::string_view text, std::string_view file) {
+  Reader reader(cx, text, cx.rt.libraries().library_file(file));
+  return eval_all(cx, reader);
 }
 
 Value load_file(Ctx& cx, const std::string& path) {

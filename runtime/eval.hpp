@@ -14,6 +14,10 @@ Value eval_form(Ctx& cx, Value form);
 // Reads and evaluates all forms of `text`; returns the last value. `file` names the source in
 // error messages.
 Value eval_source(Ctx& cx, std::string_view text, std::string_view file);
+// The same for Lisp compiled into the program: `file` names a library's source (see
+// LispLibraries), so an error raised inside it is reported at the user's form that called it.
+// A deferred library's loader calls it to load the library's sources.
+Value eval_library_source(Ctx& cx, std::string_view text, std::string_view file);
 // Loads a file of Lisp source; signals file-error if it cannot be read.
 Value load_file(Ctx& cx, const std::string& path);
 // One step of macro expansion; *expanded tells whether anything happened.

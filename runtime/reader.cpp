@@ -123,10 +123,10 @@ bool decode_utf8(std::string_view s, uint32_t* code) {
 bool token_is_number(std::string_view token) { return classify_number(token) != NumberKind::None; }
 
 Reader::Reader(Ctx& cx, std::string_view text, std::string_view file_name, size_t start)
-    : cx_(cx),
-      text_(text),
-      file_(cx.rt.intern_file_name(file_name)),
-      pos_(start < text.size() ? start : text.size()) {}
+    : Reader(cx, text, cx.rt.intern_file_name(file_name), start) {}
+
+Reader::Reader(Ctx& cx, std::string_view text, const std::string* file, size_t start)
+    : cx_(cx), text_(text), file_(file), pos_(start < text.size() ? start : text.size()) {}
 
 void Reader::advance() {
   char c = text_[pos_++];

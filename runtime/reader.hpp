@@ -19,6 +19,8 @@ class Reader {
   // Keeps a view of `text`, not a copy: the caller keeps it alive and unchanged while reading.
   // Reading starts at byte `start`, which counts as line 1, column 1.
   Reader(Ctx& cx, std::string_view text, std::string_view file_name, size_t start = 0);
+  // The same, for a file name already interned (a library's, see LispLibraries).
+  Reader(Ctx& cx, std::string_view text, const std::string* file, size_t start = 0);
 
   // The next form; nullopt when only whitespace and comments are left. Signals reader-error
   // on bad syntax and end-of-file when a form is left open, both as "FILE:LINE:COL: what".

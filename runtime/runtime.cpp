@@ -7,6 +7,7 @@
 
 #include "runtime/errors.hpp"
 #include "runtime/eval.hpp"
+#include "runtime/libraries.hpp"
 
 namespace arplan {
 
@@ -127,6 +128,7 @@ void Runtime::handle_release(uint32_t slot) {
 // --- Runtime
 
 Runtime::Runtime(Limits lim) : limits(lim), output(&std::cout), errors(&std::cerr) {
+  libraries_ = std::make_unique<LispLibraries>(*this);
   main_ = std::make_unique<Ctx>(*this, size_t{64} << 20);
   auto s = [this](const char* n) { return intern(n); };
   sym.t = s("t");
@@ -181,11 +183,14 @@ Runtime::Runtime(Limits lim) : limits(lim), output(&std::cout), errors(&std::cer
   install_evaluator(*this);
 }
 
+void Runtime::defer_library(std::string name, std::function<void(Ctx&)> load) {
+  libraries_->defer(std::move(name), std::move(load));
+  deferred_pending_ = true;
+}
+
 bool Runtime::load_deferred_now(Ctx& cx) {
-  std::vector<std::function<void(Ctx&)>> pending;
-  pending.swap(deferred_);  // taken first: the library's own definitions must not recurse
-  for (auto& load : pending) load(cx);
-  return true;
+  deferred_pending_ = false;  // first: the library's own definitions must not load it again
+  return libraries_->load_pending(cx);
 }
 
 Runtime::~Runtime() {

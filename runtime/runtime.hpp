@@ -39,6 +39,7 @@ struct DynamicBinding {
 };
 
 class Runtime;
+class LispLibraries;
 
 // Keeps one Value alive for as long as any copy of the handle exists; the root a host or an
 // in-flight C++ exception holds.
@@ -189,13 +190,16 @@ class Runtime {
   // heap-exhausted rather than trying.
   void reserve(Ctx& cx, size_t bytes);
 
-  // --- libraries loaded on first need
-  // `load` runs the first time code needs a global the runtime lacks (the analyser meets an
-  // unbound symbol, or a function is called through one) or defines a global that might clash
-  // with the library's, so programs that never need the library never pay for loading it.
-  void defer_library(std::function<void(Ctx&)> load) { deferred_.push_back(std::move(load)); }
+  // --- Lisp compiled into the program (runtime/libraries.hpp)
+  // A library loaded on first need: `load` runs the first time code needs a global the runtime
+  // lacks (the analyser meets an unbound symbol, or a function is called through one), so
+  // programs that never need the library never pay for loading it. `name` is how notes to the
+  // user name it ("the plan layer"). A user's definition of a name it defines wins, whether it
+  // comes before or after the library loads.
+  void defer_library(std::string name, std::function<void(Ctx&)> load);
   // Loads what is deferred; false when nothing was.
-  bool load_deferred(Ctx& cx) { return !deferred_.empty() && load_deferred_now(cx); }
+  bool load_deferred(Ctx& cx) { return deferred_pending_ && load_deferred_now(cx); }
+  LispLibraries& libraries() { return *libraries_; }
 
   // --- garbage collection
   Heap& heap() { return heap_; }
@@ -257,7 +261,8 @@ class Runtime {
   std::unordered_map<Symbol*, std::vector<Symbol*>> condition_parents_;
   Ctx* live_ = nullptr;
   std::unique_ptr<Ctx> main_;
-  std::vector<std::function<void(Ctx&)>> deferred_;
+  std::unique_ptr<LispLibraries> libraries_;
+  bool deferred_pending_ = false;
   bool load_deferred_now(Ctx& cx);
 };
 

@@ -7,6 +7,6 @@ namespace arplan {
 
 extern const char* const kPreludeSource;
 
-void load_prelude(Ctx& cx) { eval_source(cx, kPreludeSource, "prelude.lisp"); }
+void load_prelude(Ctx& cx) { eval_library_source(cx, kPreludeSource, "stdlib/prelude.lisp"); }
 
 }  // namespace arplan

@@ -32,7 +32,7 @@
 (defmacro defvar (name &optional (value nil value-p) doc)
   (%proclaim-special name)
   (if value-p
-      `(progn (if (boundp ',name) nil (%defparameter ',name ,value)) ',name)
+      `(progn (if (%defvar-assigns-p ',name) (%defparameter ',name ,value)) ',name)
       `(progn (%proclaim-special ',name) ',name)))
 
 (defmacro defparameter (name value &optional doc)

@@ -182,7 +182,9 @@ void install_prolog(Runtime& rt) {
                    "(%def-fact-group NAME EXTENDABLE CLAUSES LIBRARY-P): behind def-fact-group.");
   rt.define_native("prolog-inferences", inferences_, 0,
                    "The number of Prolog predicate calls made so far, for benchmarks.");
-  run_on_main_stack(rt, [&] { eval_source(rt.main(), kPrologLispSource, "prolog.lisp"); });
+  run_on_main_stack(rt, [&] {
+    eval_library_source(rt.main(), kPrologLispSource, "reasoning/prolog/prolog.lisp");
+  });
 }
 
 }  // namespace arplan

@@ -18,6 +18,11 @@ add_test(NAME cli.sandbox_keeps_lisp_from_files
          COMMAND ${expect_exit} 1 "file access is disabled" $<TARGET_FILE:rpl> --sandbox
                  -e "(load \"/etc/hostname\")")
 
+# An error inside the plan layer's Lisp, called from -e, is reported first at the -e form.
+add_test(NAME cli.library_error_names_the_eval_form
+         COMMAND ${expect_exit} 1 "^-e:1:1: error: make-designator: the class 1 is not a symbol$"
+                 $<TARGET_FILE:rpl> -e "(make-designator 1 nil)")
+
 add_test(NAME cli.step_budget_flag
          COMMAND ${expect_exit} 1 "step budget exhausted" $<TARGET_FILE:rpl> --max-steps 1000
                  -e "(loop)")

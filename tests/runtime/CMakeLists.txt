@@ -2,6 +2,7 @@ add_executable(runtime_tests
   embedding_test.cpp
   fiber_test.cpp
   gc_test.cpp
+  libraries_test.cpp
   limits_test.cpp
 )
 target_link_libraries(runtime_tests PRIVATE arplan_interpreter GTest::gtest_main)
