@@ -96,6 +96,14 @@ void signal_failure_of(Ctx& cx, Task* task) {
   throw_condition(cx, e);
 }
 
+void signal_top_level_failure(Ctx& cx, Task* root) {
+  Value e = root->error;
+  Value kind = e.is(Type::Condition) ? e.as<Condition>()->kind : Value::nil();
+  if (cx.rt.subtype_of(kind, Value::object(cx.rt.intern("task-error"))))
+    e = cx.call(Value::object(cx.rt.intern("task-error-original")), {e});
+  throw_condition(cx, e);
+}
+
 Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& children,
                    const std::vector<std::pair<size_t, size_t>>& orders) {
   Scheduler& s = PlanRuntime::of(cx.rt).scheduler();

@@ -29,6 +29,11 @@ struct ChildSpec {
 // keeps it and names the failed task.
 [[noreturn]] void signal_failure_of(Ctx& cx, Task* task);
 
+// The failure of a run's root as the caller of the top-level plan sees it: as in CRAM, a plan
+// failure as it is, and a Lisp error as the original error, also when it reached the root
+// from a child as a task-error.
+[[noreturn]] void signal_top_level_failure(Ctx& cx, Task* root);
+
 // Runs `children` as sub-tasks of the current task and returns the parent's value: the last
 // child's (Seq), the list of all children's (Par), or the deciding child's (the others).
 // `orders` are (before, after) indices into `children`: `after` starts once `before` ended.

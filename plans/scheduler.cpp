@@ -133,7 +133,7 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
     simple_error(cx, "the plan's tasks wait for each other and cannot even evaporate");
   }
   if (deadlocked) simple_error(cx, deadlock);
-  if (root->status == TaskStatus::Failed) signal_failure_of(cx, root);
+  if (root->status == TaskStatus::Failed) signal_top_level_failure(cx, root);
   return root->result;
 }
 

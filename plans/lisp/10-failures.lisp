@@ -8,7 +8,10 @@
         (apply #'format nil control (condition-slot c :format-arguments))
         (string-downcase (symbol-name (type-of c))))))
 
-(define-condition plan-failure (error)
+;; As in CRAM, a plan failure is a serious condition but not an error: handler-case's error
+;; clauses and ignore-errors let it pass, so only plan-failure handlers (with-failure-handling)
+;; decide about it. A Lisp error that ends a task still reaches the parent, as a task-error.
+(define-condition plan-failure (serious-condition)
   ((task-path :initarg :task-path :reader failure-task-path :initform (current-task-path)))
   (:report (lambda (c s)
              (format s "~a~@[ (in task ~s)~]" (%failure-text c) (%trace-form (failure-task-path c))))))
@@ -45,26 +48,42 @@
 
 ;; (with-failure-handling ((TYPE (VAR) HANDLER...) ...) BODY...): runs BODY; a failure of a
 ;; TYPE runs its HANDLER, in which (retry) runs BODY again and (return V) returns V. A handler
-;; that ends normally lets the failure go on. As in CRAM, only the handlers see this return:
-;; a (return V) in BODY still leaves the block nil around the whole form (a dolist's, say).
+;; that ends normally lets the failure go on. As in CRAM, a task-error (a child's Lisp error)
+;; goes first to a clause for its original error's type, which sees the original; and only the
+;; handlers see this return: a (return V) in BODY still leaves the block nil around the whole
+;; form (a dolist's, say).
 (defmacro with-failure-handling (clauses &body body)
-  (let ((again (gensym "retry")) (failure (gensym "failure")) (done (gensym "wfh")))
+  (let* ((again (gensym "retry")) (failure (gensym "failure")) (arg (gensym "arg"))
+         (done (gensym "wfh")) (types (mapcar #'car clauses)))
     `(block ,done
        (let ((,again (list nil)))
          (%while t
            (catch ,again
-             (return-from ,done
-               (handler-case (progn ,@body)
-                 ,@(mapcar (lambda (clause)
-                             (let ((var (or (car (cadr clause)) (gensym "ignored"))))
-                               `(,(car clause) (,failure)
-                                 (return-from ,done
-                                   (block nil
-                                     (flet ((retry () (throw ,again nil)))
-                                       (let ((,var ,failure))
-                                         ,@(cddr clause)))
-                                     (error ,failure))))))
-                           clauses)))))))))
+             (let ((,failure (handler-case (return-from ,done (progn ,@body))
+                               ,@(mapcar (lambda (type) `(,type (c) c))
+                                         (remove-duplicates
+                                          (append types (and clauses '(task-error))))))))
+               (multiple-value-bind (k ,arg) (%failure-clause ,failure ',types)
+                 (return-from ,done
+                   (block nil
+                     (flet ((retry () (throw ,again nil)))
+                       (case k
+                         ,@(let ((i -1))
+                             (mapcar (lambda (clause)
+                                       `(,(incf i)
+                                         (let ((,(or (car (cadr clause)) (gensym "ignored")) ,arg))
+                                           ,@(cddr clause))))
+                                     clauses))))
+                     (error ,failure)))))))))))
+
+;; Which of TYPES handles FAILURE, and with what: a task-error's original error goes to the
+;; first clause for its type; else the first clause for the failure's own type. Nil if none.
+(defun %failure-clause (failure types)
+  (let* ((original (and (typep failure 'task-error) (task-error-original failure)))
+         (k (and original (position-if (lambda (type) (typep original type)) types))))
+    (if k
+        (values k original)
+        (values (position-if (lambda (type) (typep failure type)) types) failure))))
 
 ;; (with-retry-counters ((NAME N) ...) BODY...): in BODY, (do-retry NAME FORMS...) runs FORMS
 ;; (typically (retry)) at most N times in all.
