@@ -2,6 +2,7 @@
 // network node: fl-and, fl<, fl-funcall ...) computes its value from its inputs on demand, so
 // it is never stale. Waiters register on the leaves under what they wait for, and a change
 // wakes them ahead of the ready queue: a wait-for resumes on the very next scheduler step.
+// A pulse fluent (fl-pulsed) is true once per pulse of what it watches, as CRAM's is.
 #include <algorithm>
 #include <cmath>
 
@@ -13,14 +14,24 @@ namespace arplan::plans {
 
 namespace {
 
+enum class FluentKind : uint8_t { Leaf, Network, Pulsed };
+
+// CRAM's :handle-missed-pulses: what a pulse fluent does with pulses made before its value is
+// read. :once and :never merge them into one true reading (:never ignores those made before
+// the pulse fluent was), :always gives one true reading per pulse.
+enum class MissedPulses : uint8_t { Once, Always, Never };
+
 struct Fluent {
+  FluentKind kind = FluentKind::Leaf;
   Value name;                 // a symbol, or nil
   Value value;                // a leaf's value
-  Value fn;                   // a derived fluent's function; nil for a leaf
-  std::vector<Value> inputs;  // a derived fluent's inputs: fluents or plain values
+  Value fn;                   // a network's function
+  std::vector<Value> inputs;  // a network's inputs (fluents or plain values); a pulse fluent's one
   bool traced = false;
-  uint64_t pulses = 0;         // a leaf's changes and pulses so far
+  uint64_t pulses = 0;  // a leaf's changes and pulses so far; a pulse fluent's extra wake-ups
   std::vector<Task*> waiters;  // a leaf's waiting tasks
+  MissedPulses missed = MissedPulses::Once;
+  uint64_t processed = 0;  // a pulse fluent's pulses of its input accounted for so far
 };
 
 const ForeignClass kFluentClass{"fluent",
@@ -42,44 +53,70 @@ Fluent* fluent_of(Value v) {
 Fluent& leaf_argument(Ctx& cx, Value v) {
   Fluent* f = fluent_of(v);
   if (!f) type_error(cx, v, "a fluent");
-  if (!f->fn.is_nil()) type_error(cx, v, "a fluent that holds its own value (not a derived one)");
+  if (f->kind != FluentKind::Leaf)
+    type_error(cx, v, "a fluent that holds its own value (not a derived one)");
   return *f;
+}
+
+// The fluents under v, in the order a depth-first walk meets them: the leaves and the pulse
+// fluents. Iterative: a network may be nested deeper than the C stack would allow (whenever
+// walks it before any value is read).
+void collect_sources(Value v, std::vector<Fluent*>& leaves, std::vector<Fluent*>* pulsed) {
+  std::vector<Value> pending{v};
+  while (!pending.empty()) {
+    Fluent* f = fluent_of(pending.back());
+    pending.pop_back();
+    if (!f) continue;
+    if (f->kind == FluentKind::Leaf) {
+      if (std::find(leaves.begin(), leaves.end(), f) == leaves.end()) leaves.push_back(f);
+      continue;
+    }
+    if (f->kind == FluentKind::Pulsed && pulsed &&
+        std::find(pulsed->begin(), pulsed->end(), f) == pulsed->end())
+      pulsed->push_back(f);
+    pending.insert(pending.end(), f->inputs.rbegin(), f->inputs.rend());
+  }
+}
+
+void collect_leaves(Value v, std::vector<Fluent*>& out) { collect_sources(v, out, nullptr); }
+
+// The pulses under v so far: its leaves' changes and pulses, and the extra wake-ups of its
+// pulse fluents (one per pulse an :always one still owes its reader).
+uint64_t pulses_of(Value v) {
+  std::vector<Fluent*> leaves, pulsed;
+  collect_sources(v, leaves, &pulsed);
+  uint64_t n = 0;
+  for (Fluent* f : leaves) n += f->pulses;
+  for (Fluent* f : pulsed) n += f->pulses;
+  return n;
+}
+
+// A pulse fluent's reading: true while pulses of its input are unaccounted for. Reading it
+// accounts for them: all at once, or one (and so, like CRAM's, it pulses itself to wake its
+// reader for the next) with :always.
+Value read_pulsed(Ctx& cx, Fluent& f) {
+  const uint64_t seen = pulses_of(f.inputs[0]);
+  if (f.processed >= seen) return Value::nil();
+  if (f.missed == MissedPulses::Always) {
+    ++f.processed;
+    ++f.pulses;
+  } else {
+    f.processed = seen;
+  }
+  return Value::object(cx.rt.sym.t);
 }
 
 // A fluent's current value; anything else is its own value.
 Value value_of(Ctx& cx, Value v) {
   Fluent* f = fluent_of(v);
   if (!f) return v;
-  if (f->fn.is_nil()) return f->value;
+  if (f->kind == FluentKind::Leaf) return f->value;
+  if (f->kind == FluentKind::Pulsed) return read_pulsed(cx, *f);
   cx.check_c_stack();
   StackMark mark(cx);
   Value* base = cx.sp;
   for (Value input : f->inputs) cx.push(value_of(cx, input));
   return cx.call(f->fn, base, static_cast<int>(f->inputs.size()));
-}
-
-// The leaves under v, in the order a depth-first walk meets them. Iterative: a network may be
-// nested deeper than the C stack would allow (whenever walks it before any value is read).
-void collect_leaves(Value v, std::vector<Fluent*>& out) {
-  std::vector<Value> pending{v};
-  while (!pending.empty()) {
-    Fluent* f = fluent_of(pending.back());
-    pending.pop_back();
-    if (!f) continue;
-    if (f->fn.is_nil()) {
-      if (std::find(out.begin(), out.end(), f) == out.end()) out.push_back(f);
-      continue;
-    }
-    pending.insert(pending.end(), f->inputs.rbegin(), f->inputs.rend());
-  }
-}
-
-uint64_t pulses_of(Value v) {
-  std::vector<Fluent*> leaves;
-  collect_leaves(v, leaves);
-  uint64_t n = 0;
-  for (Fluent* f : leaves) n += f->pulses;
-  return n;
 }
 
 void pulse(Ctx& cx, Fluent& f) {
@@ -110,12 +147,41 @@ class Waiting {
 
 Value make_fluent(Ctx& cx, const Value* a, int) {
   if (!a[0].is_nil() && !a[0].is(Type::Symbol)) type_error(cx, a[0], "a symbol naming the fluent");
-  auto* f = new Fluent{a[0], a[1], Value::nil(), {}, a[2].truthy(), 0, {}};
+  auto* f = new Fluent;
+  f->name = a[0];
+  f->value = a[1];
+  f->traced = a[2].truthy();
   return cx.rt.make_foreign(&kFluentClass, f);
 }
 
-Value make_derived(Ctx& cx, const Value* a, int n) {
-  auto* f = new Fluent{Value::nil(), Value::nil(), a[0], {a + 1, a + n}, false, 0, {}};
+// (%fluent-network FUNCTION INPUT ...): always a fluent, whatever the inputs.
+Value make_network(Ctx& cx, const Value* a, int n) {
+  auto* f = new Fluent;
+  f->kind = FluentKind::Network;
+  f->fn = a[0];
+  f->inputs.assign(a + 1, a + n);
+  return cx.rt.make_foreign(&kFluentClass, f);
+}
+
+// (%fl-pulsed FLUENT MODE): behind fl-pulsed.
+Value make_pulsed(Ctx& cx, const Value* a, int) {
+  if (!fluent_of(a[0])) type_error(cx, a[0], "a fluent");
+  const std::string_view mode = a[1].is(Type::Symbol) ? symbol_name(a[1]) : "";
+  auto* f = new Fluent;
+  f->kind = FluentKind::Pulsed;
+  f->inputs = {a[0]};
+  if (mode == "once")
+    f->missed = MissedPulses::Once;
+  else if (mode == "always")
+    f->missed = MissedPulses::Always;
+  else if (mode == "never")
+    f->missed = MissedPulses::Never;
+  else {
+    delete f;
+    type_error(cx, a[1], "a :handle-missed-pulses of :once, :always or :never");
+  }
+  // :never ignores the pulses made before; :once and :always account for every one so far.
+  if (f->missed == MissedPulses::Never) f->processed = pulses_of(a[0]);
   return cx.rt.make_foreign(&kFluentClass, f);
 }
 
@@ -200,9 +266,11 @@ Value fluent_name(Ctx& cx, const Value* a, int) {
 void install_fluent_natives(Runtime& rt) {
   rt.define_native("%make-fluent", make_fluent, 3,
                    "(%make-fluent NAME VALUE TRACED): behind make-fluent.");
-  rt.define_native("fl-funcall", make_derived, Arity::at_least(1),
-                   "(fl-funcall FUNCTION ARG ...): a fluent whose value is FUNCTION applied to the "
-                   "values of the ARGs (fluents or plain values), recomputed on every read.");
+  rt.define_native("%fluent-network", make_network, Arity::at_least(1),
+                   "(%fluent-network FUNCTION INPUT ...): a fluent whose value is FUNCTION applied "
+                   "to the values of the INPUTs (fluents or plain values), recomputed on every "
+                   "read; behind fl-funcall and fl-apply.");
+  rt.define_native("%fl-pulsed", make_pulsed, 2, "(%fl-pulsed FLUENT MODE): behind fl-pulsed.");
   rt.define_native("value", value_native, 1,
                    "(value FLUENT): its current value; anything that is not a fluent is returned "
                    "as it is. (setf (value FLUENT) V) changes a fluent and wakes its waiters.");
