@@ -48,6 +48,16 @@
                       (make-list (length ,items) :initial-element '(progn ,@body))
                       nil))))
 
+(defmacro try-each-in-order ((var list) &body body)
+  "Runs BODY with VAR bound to each element of LIST in turn, each run a task, until one
+succeeds; its value is the form's. All failing, or LIST empty: a composite-failure."
+  (let ((items (gensym "items")))
+    `(let ((,items ,list))
+       (%run-children :try-in-order (%child-names 'try-each-in-order (length ,items))
+                      (mapcar (lambda (,var) (lambda () ,@body)) ,items)
+                      (make-list (length ,items) :initial-element '(progn ,@body))
+                      nil))))
+
 ;; (:tag NAME FORMS...) runs FORMS as a task named (tagged NAME).
 (defun %tagged-task (name forms)
   `(%run-children :seq '((tagged ,name)) (list (lambda () ,@forms)) '((progn ,@forms)) nil))
