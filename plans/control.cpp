@@ -31,7 +31,7 @@ class Join {
   Value sequential(const std::vector<ChildSpec>& specs, bool until_success) {
     Value last = Value::nil();
     for (const ChildSpec& spec : specs) {
-      Task* k = s_.spawn(cx_, spec.name, spec.thunk, spec.code);
+      Task* k = s_.spawn(cx_, spec.name, spec.thunk, spec.code, spec.object);
       kids_.push_back(k);
       s_.await_end(cx_, {k});
       if (k->status == TaskStatus::Succeeded) {
@@ -45,14 +45,9 @@ class Join {
     return last;
   }
 
-  Value parallel(ChildMode mode, const std::vector<ChildSpec>& specs,
-                 const std::vector<std::pair<size_t, size_t>>& orders) {
+  Value parallel(ChildMode mode, const std::vector<ChildSpec>& specs) {
     for (const ChildSpec& spec : specs)
-      kids_.push_back(s_.spawn(cx_, spec.name, spec.thunk, spec.code));
-    for (auto [before, after] : orders) {
-      kids_[after]->start_after.push_back(kids_[before]);
-      kids_[before]->successors.push_back(kids_[after]);
-    }
+      kids_.push_back(s_.spawn(cx_, spec.name, spec.thunk, spec.code, spec.object));
     // The children's ends, in the order they happened; each is looked at once.
     const std::vector<Task*>& ended = Scheduler::task_of(cx_)->ended_children;
     for (size_t seen = 0;; s_.wait(cx_)) {
@@ -104,8 +99,7 @@ void signal_top_level_failure(Ctx& cx, Task* root) {
   throw_condition(cx, e);
 }
 
-Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& children,
-                   const std::vector<std::pair<size_t, size_t>>& orders) {
+Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& children) {
   Scheduler& s = PlanRuntime::of(cx.rt).scheduler();
   if (!Scheduler::task_of(cx)) simple_error(cx, "plan forms run inside a top-level plan");
   std::vector<Task*> kids;
@@ -119,7 +113,7 @@ Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& childr
     if (mode == ChildMode::Seq || mode == ChildMode::TryInOrder)
       result = join.sequential(children, mode == ChildMode::TryInOrder);
     else
-      result = join.parallel(mode, children, orders);
+      result = join.parallel(mode, children);
   } catch (...) {
     pending = std::current_exception();
   }

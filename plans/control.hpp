@@ -2,7 +2,6 @@
 // the parent's outcome from theirs.
 #pragma once
 
-#include <utility>
 #include <vector>
 
 #include "plans/task.hpp"
@@ -19,9 +18,10 @@ enum class ChildMode {
 };
 
 struct ChildSpec {
-  Value name;   // its path element
-  Value thunk;  // what it runs
-  Value code;   // the form, for the code tree
+  Value name;    // its path element
+  Value thunk;   // what it runs
+  Value code;    // the form, for the code tree
+  Value object;  // the task object standing for it (a with-tags tag), or nil
 };
 
 // Signals a failed task's failure as those outside it see it: plan failures cross task
@@ -36,9 +36,8 @@ struct ChildSpec {
 
 // Runs `children` as sub-tasks of the current task and returns the parent's value: the last
 // child's (Seq), the list of all children's (Par), or the deciding child's (the others).
-// `orders` are (before, after) indices into `children`: `after` starts once `before` ended.
-// No child outlives the call, whatever ends it.
-Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& children,
-                   const std::vector<std::pair<size_t, size_t>>& orders);
+// A child with a task object starts once the object's ordering constraints hold. No child
+// outlives the call, whatever ends it.
+Value run_children(Ctx& cx, ChildMode mode, const std::vector<ChildSpec>& children);
 
 }  // namespace arplan::plans

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "plans/fluents.hpp"
 #include "plans/installers.hpp"
 #include "plans/plan_runtime.hpp"
 #include "runtime/errors.hpp"
@@ -188,19 +189,36 @@ Value make_pulsed(Ctx& cx, const Value* a, int) {
 Value value_native(Ctx& cx, const Value* a, int) { return value_of(cx, a[0]); }
 
 Value set_value(Ctx& cx, const Value* a, int) {
-  Fluent& f = leaf_argument(cx, a[0]);
-  f.value = a[1];
-  if (f.traced)
-    PlanRuntime::of(cx.rt).record(
-        cx, "fluent",
-        {{"name", TraceRecorder::sexp(cx, f.name)}, {"value", TraceRecorder::sexp(cx, a[1])}});
-  pulse(cx, f);
+  set_fluent_value(cx, a[0], a[1]);
   return a[1];
 }
 
 Value pulse_native(Ctx& cx, const Value* a, int) {
   pulse(cx, leaf_argument(cx, a[0]));
   return Value::nil();
+}
+
+// `v`'s value once it is non-nil, or nil when `timeout` seconds (if at least 0) pass first.
+Value wait_while_false(Ctx& cx, Value v, double timeout) {
+  Value now = value_of(cx, v);
+  if (now.truthy()) return now;
+  Waiting waiting(cx, v);
+  Scheduler& s = PlanRuntime::of(cx.rt).scheduler();
+  if (!waiting.can_change() && timeout < 0)
+    simple_error(cx, "wait-for on a value that no fluent can change would wait forever");
+  Task* t = waiting.task();
+  if (timeout >= 0) s.arm_timer(t, s.now() + timeout);
+  struct Disarm {
+    Scheduler& s;
+    Task* t;
+    ~Disarm() { s.disarm_timer(t); }
+  } disarm{s, t};
+  for (;;) {
+    s.wait(cx);
+    Value next = value_of(cx, v);
+    if (next.truthy()) return next;
+    if (timeout >= 0 && !t->timer_armed) return Value::nil();
+  }
 }
 
 // (%wait-for FLUENT TIMEOUT): FLUENT's value once it is non-nil, or nil when TIMEOUT (seconds,
@@ -216,25 +234,7 @@ Value wait_for(Ctx& cx, const Value* a, int) {
     if (!std::isfinite(timeout) || timeout < 0)
       type_error(cx, a[1], "a timeout: a number of seconds, at least 0");
   }
-  Value now = value_of(cx, a[0]);
-  if (now.truthy()) return now;
-  Waiting waiting(cx, a[0]);
-  Scheduler& s = PlanRuntime::of(cx.rt).scheduler();
-  if (!waiting.can_change() && timeout < 0)
-    simple_error(cx, "wait-for on a value that no fluent can change would wait forever");
-  Task* t = waiting.task();
-  if (timeout >= 0) s.arm_timer(t, s.now() + timeout);
-  struct Disarm {
-    Scheduler& s;
-    Task* t;
-    ~Disarm() { s.disarm_timer(t); }
-  } disarm{s, t};
-  for (;;) {
-    s.wait(cx);
-    Value v = value_of(cx, a[0]);
-    if (v.truthy()) return v;
-    if (timeout >= 0 && !t->timer_armed) return Value::nil();
-  }
+  return wait_while_false(cx, a[0], timeout);
 }
 
 // (%wait-for-pulse FLUENT SEEN): once FLUENT has been changed or pulsed more than SEEN times
@@ -262,6 +262,25 @@ Value fluent_name(Ctx& cx, const Value* a, int) {
 }
 
 }  // namespace
+
+Value make_leaf_fluent(Ctx& cx, Value name, Value value) {
+  auto* f = new Fluent;
+  f->name = name;
+  f->value = value;
+  return cx.rt.make_foreign(&kFluentClass, f);
+}
+
+void set_fluent_value(Ctx& cx, Value fluent, Value value) {
+  Fluent& f = leaf_argument(cx, fluent);
+  f.value = value;
+  if (f.traced)
+    PlanRuntime::of(cx.rt).record(
+        cx, "fluent",
+        {{"name", TraceRecorder::sexp(cx, f.name)}, {"value", TraceRecorder::sexp(cx, value)}});
+  pulse(cx, f);
+}
+
+Value wait_until_true(Ctx& cx, Value fluent) { return wait_while_false(cx, fluent, -1); }
 
 void install_fluent_natives(Runtime& rt) {
   rt.define_native("%make-fluent", make_fluent, 3,

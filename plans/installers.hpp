@@ -7,5 +7,6 @@ namespace arplan::plans {
 
 void install_task_natives(Runtime& rt);
 void install_fluent_natives(Runtime& rt);
+void install_task_object_natives(Runtime& rt);
 
 }  // namespace arplan::plans

@@ -11,6 +11,7 @@ namespace arplan {
 void install_plans(Runtime& rt) {
   plans::install_task_natives(rt);
   plans::install_fluent_natives(rt);
+  plans::install_task_object_natives(rt);
   plans::PlanRuntime& plans = plans::PlanRuntime::of(rt);
   plans::install_trace_predicates(rt, [&plans] { return plans.current_trace(); });
   // The Lisp half loads when a program first needs it: rpl -e and scripts that never touch

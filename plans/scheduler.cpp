@@ -4,6 +4,8 @@
 #include <exception>
 
 #include "plans/control.hpp"
+#include "plans/fluents.hpp"
+#include "plans/task_objects.hpp"
 #include "runtime/errors.hpp"
 
 namespace arplan::plans {
@@ -79,6 +81,8 @@ Task* Scheduler::make_task(Ctx& cx, Task* parent, Value name, Value thunk, Value
                     {"parent", parent ? TraceValue{int64_t{parent->id}} : TraceValue{nullptr}},
                     {"path", path_text},
                     {"name", name_text}});
+  // A child of a task being suspended is suspended with it.
+  t->suspend_requested = parent && parent->suspend_requested;
   return t;
 }
 
@@ -87,6 +91,7 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
     simple_error(cx, "a top-level plan cannot start while another one runs");
   tear_down();
   tasks_.clear();
+  ++run_number_;
   now_ = 0;
   steps_ = 0;
   timer_sequence_ = 0;
@@ -156,10 +161,14 @@ std::string Scheduler::deadlock_report(Ctx& cx) {
   return text;
 }
 
-Task* Scheduler::spawn(Ctx& cx, Value name, Value thunk, Value code) {
+Task* Scheduler::spawn(Ctx& cx, Value name, Value thunk, Value code, Value object) {
   Task* parent = task_of(cx);
   if (!parent) simple_error(cx, "plan forms run inside a top-level plan");
   Task* t = make_task(cx, parent, name, thunk, code);
+  if (!object.is_nil()) {
+    t->object = object;
+    bind_task_object(cx, object, run_number_, t);
+  }
   wake(t);
   return t;
 }
@@ -171,8 +180,12 @@ void Scheduler::start_fiber(Task* t) {
         fcx.user = t;
         TaskStatus end = TaskStatus::Succeeded;
         try {
-          await_end(fcx, t->start_after);
+          act_on_requests(fcx, t);  // a suspension asked for before it started
+          if (!t->object.is_nil())
+            for (Value constraint : task_object_constraints(t->object))
+              wait_until_true(fcx, constraint);
           t->result = fcx.call(t->thunk, nullptr, 0);
+          act_on_requests(fcx, t);  // as in CRAM, a last look before it succeeds
         } catch (LispThrow& e) {
           t->error = e.condition.get();
           end = TaskStatus::Failed;
@@ -198,14 +211,13 @@ void Scheduler::step(Ctx& cx, Task* t) {
     }
     start_fiber(t);
     t->started_at = now_;
+    set_status(cx, t, TaskStatus::Running);
   }
-  set_status(t, TaskStatus::Running);
   ++steps_;
+  running_task_ = t;
   t->fiber->resume();
-  if (t->fiber->finished())
-    finish(cx, t);
-  else
-    set_status(t, TaskStatus::Suspended);
+  running_task_ = nullptr;
+  if (t->fiber->finished()) finish(cx, t);
 }
 
 void Scheduler::finish(Ctx& cx, Task* t) {
@@ -214,18 +226,24 @@ void Scheduler::finish(Ctx& cx, Task* t) {
   t->ended_at = now_;
   record_end(cx, t);
   t->fiber.reset();
-  if (!t->parent) return;
-  // The parent hears of a child's end before any sibling runs again: a par's first failure,
-  // a pursue's first end or a try-all's first success evaporates the siblings at that instant,
-  // instead of letting those already queued run on.
-  t->parent->ended_children.push_back(t);
-  wake(t->parent, /*urgent=*/true);
-  for (Task* successor : t->successors) wake(successor);  // partial order: waiting for t
+  if (t->parent) {
+    // The parent hears of a child's end before any sibling runs again: a par's first failure,
+    // a pursue's first end or a try-all's first success evaporates the siblings at that
+    // instant, instead of letting those already queued run on (a partial order's next step
+    // among them, woken by the status fluent below).
+    t->parent->ended_children.push_back(t);
+    wake(t->parent, /*urgent=*/true);
+  }
+  if (!t->object.is_nil()) show_task_status(cx, t->object, t->status);
 }
 
-void Scheduler::set_status(Task* t, TaskStatus s) {
+void Scheduler::set_status(Ctx& cx, Task* t, TaskStatus s) {
   t->status = s;
-  recorder_.record(now_, "task-status", {{"task", int64_t{t->id}}, {"status", status_name(s)}});
+  std::map<std::string, TraceValue> fields{{"task", int64_t{t->id}}, {"status", status_name(s)}};
+  if (s == TaskStatus::Suspended && t->suspend_reason.is(Type::String))
+    fields["reason"] = t->suspend_reason.as<String>()->data;
+  recorder_.record(now_, "task-status", std::move(fields));
+  if (!t->object.is_nil()) show_task_status(cx, t->object, s);
 }
 
 void Scheduler::record_end(Ctx& cx, Task* t) {
@@ -247,6 +265,17 @@ void Scheduler::wait(Ctx& cx) {
   Task* t = task_of(cx);
   if (!t) simple_error(cx, "only a task can wait: run plans inside a top-level plan");
   if (!(t->evaporating && !t->unwinding)) Fiber::yield(cx);
+  act_on_requests(cx, t);
+}
+
+void Scheduler::act_on_requests(Ctx& cx, Task* t) {
+  if (t->suspend_requested && !t->evaporating) {
+    set_status(cx, t, TaskStatus::Suspended);
+    // Its children are suspended with it (those made since the request too).
+    for (Task* child : t->children) suspend(child, t->suspend_reason);
+    while (t->suspend_requested && !t->evaporating) Fiber::yield(cx);
+    if (!t->evaporating) set_status(cx, t, TaskStatus::Running);
+  }
   if (t->evaporating && !t->unwinding) {
     t->unwinding = true;
     prepare_deep_unwind(cx);
@@ -254,8 +283,23 @@ void Scheduler::wait(Ctx& cx) {
   }
 }
 
+void Scheduler::suspend(Task* t, Value reason) {
+  if (has_ended(t->status) || t->evaporating) return;
+  t->suspend_requested = true;
+  t->suspend_reason = reason;
+  wake(t);  // a waiting task acts on it now
+  for (Task* child : t->children) suspend(child, reason);
+}
+
+void Scheduler::wake_up(Task* t) {
+  t->suspend_requested = false;
+  t->suspend_reason = Value::nil();
+  if (!has_ended(t->status)) wake(t);
+  for (Task* child : t->children) wake_up(child);
+}
+
 void Scheduler::wake(Task* t, bool urgent) {
-  if (t->queued || has_ended(t->status) || t->status == TaskStatus::Running) return;
+  if (t->queued || has_ended(t->status) || t == running_task_) return;
   t->queued = true;
   (urgent ? urgent_ : ready_).push_back(t);
 }
@@ -298,6 +342,7 @@ void Scheduler::await_end(Ctx& cx, const std::vector<Task*>& tasks) {
 void Scheduler::tear_down() {
   // Leaves first: a parent unwinding never finds a child still suspended.
   for (size_t i = tasks_.size(); i-- > 0;) tasks_[i]->fiber.reset();
+  running_task_ = nullptr;
   urgent_.clear();
   ready_.clear();
   timers_.clear();
@@ -311,6 +356,8 @@ void Scheduler::trace(Marker& m) const {
     m.mark(t->code);
     m.mark(t->result);
     m.mark(t->error);
+    m.mark(t->object);
+    m.mark(t->suspend_reason);
   }
 }
 

@@ -38,12 +38,26 @@ class Scheduler {
   // has ended. Returns its result, or signals its failure in cx.
   Value run(Ctx& cx, Value name, Value thunk, Value code);
 
+  // Which run is current (or last): task objects name their task by run and id.
+  uint64_t run_number() const { return run_number_; }
+  Task* task_in_run(uint64_t run, uint32_t id) const {
+    return run == run_number_ && id >= 1 && id <= tasks_.size() ? tasks_[id - 1].get() : nullptr;
+  }
+
   // From a task: a new child of the current task, queued to start. If the code tree holds a
-  // replacement for the child's path, the child runs that instead of `thunk`.
-  Task* spawn(Ctx& cx, Value name, Value thunk, Value code);
-  // Suspends the current task until something wakes it. Throws Fiber::Unwind when the task
-  // is asked to evaporate.
+  // replacement for the child's path, the child runs that instead of `thunk`. A task object
+  // given (or nil) stands for the child from now on; the child starts once the object's
+  // ordering constraints hold.
+  Task* spawn(Ctx& cx, Value name, Value thunk, Value code, Value object = Value::nil());
+  // Blocks the current task until something wakes it: the task waits (its status stays
+  // :running). Throws Fiber::Unwind when the task is asked to evaporate; a requested
+  // suspension takes effect here first.
   void wait(Ctx& cx);
+  // CRAM's suspension of a task from outside: t and its subtree become :suspended at their
+  // next suspension point (a wait, their start or their end) and stay so, timers running on,
+  // until wake_up or evaporation.
+  void suspend(Task* t, Value reason);
+  void wake_up(Task* t);
   // Queues t to run. An urgent wake-up (a fluent changed, a child ended) runs before the tasks
   // already queued.
   void wake(Task* t, bool urgent = false);
@@ -64,7 +78,9 @@ class Scheduler {
   void step(Ctx& cx, Task* t);
   void start_fiber(Task* t);
   void finish(Ctx& cx, Task* t);
-  void set_status(Task* t, TaskStatus s);
+  void set_status(Ctx& cx, Task* t, TaskStatus s);
+  // Suspends the current task if that was asked for, and unwinds it if it is to evaporate.
+  void act_on_requests(Ctx& cx, Task* t);
   void record_end(Ctx& cx, Task* t);
   void tear_down();
   std::string deadlock_report(Ctx& cx);  // the error a deadlock ends the run with
@@ -78,6 +94,8 @@ class Scheduler {
   std::map<TimerKey, Task*> timers_;
   uint64_t timer_sequence_ = 0;
   uint64_t steps_ = 0;
+  uint64_t run_number_ = 0;
+  Task* running_task_ = nullptr;  // the task whose fiber runs now
   double now_ = 0;
   bool running_ = false;
 };

@@ -39,8 +39,9 @@ struct Task {
   double created_at = 0, started_at = -1, ended_at = -1;
   std::map<std::string, int> child_names;  // how often each child name was used, for paths
   std::vector<Task*> ended_children;       // in the order they ended, since the current join began
-  std::vector<Task*> start_after;  // partial-order: tasks that must end before this one runs
-  std::vector<Task*> successors;   // partial-order: the tasks whose start_after holds this one
+  Value object;                    // the Lisp task object standing for it (with-tags), or nil
+  bool suspend_requested = false;  // suspend at the next suspension point, until woken up
+  Value suspend_reason;            // the reason given to suspend, or nil
   std::unique_ptr<Fiber> fiber;
 };
 

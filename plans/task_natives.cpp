@@ -36,26 +36,22 @@ ChildMode mode_of(Ctx& cx, Value v) {
   type_error(cx, v, "one of :seq :par :pursue :try-all :try-in-order");
 }
 
-// (%run-children MODE NAMES THUNKS CODES ORDERS): ORDERS is a list of (BEFORE . AFTER) indices.
+// (%run-children MODE NAMES THUNKS CODES OBJECTS): OBJECTS has a task object or nil per child
+// (or is nil for none).
 Value run_children_native(Ctx& cx, const Value* a, int) {
   const ChildMode mode = mode_of(cx, a[0]);
   const std::vector<Value> names = list_items(cx, a[1], "a list of task names");
   const std::vector<Value> thunks = list_items(cx, a[2], "a list of functions");
   const std::vector<Value> codes = list_items(cx, a[3], "a list of forms");
-  if (names.size() != thunks.size() || codes.size() != thunks.size())
-    simple_error(cx, "%run-children: as many names and forms as functions are needed");
+  std::vector<Value> objects = list_items(cx, a[4], "a list of task objects or nils");
+  if (objects.empty()) objects.resize(thunks.size());
+  if (names.size() != thunks.size() || codes.size() != thunks.size() ||
+      objects.size() != thunks.size())
+    simple_error(cx, "%run-children: as many names, forms and objects as functions are needed");
   std::vector<ChildSpec> specs;
-  for (size_t i = 0; i < names.size(); ++i) specs.push_back({names[i], thunks[i], codes[i]});
-  std::vector<std::pair<size_t, size_t>> orders;
-  for (Value order : list_items(cx, a[4], "a list of (before . after) pairs")) {
-    Value before = car(order), after = cdr(order);
-    if (!before.is_fixnum() || !after.is_fixnum() || before.as_fixnum() < 0 ||
-        after.as_fixnum() < 0 || static_cast<size_t>(before.as_fixnum()) >= specs.size() ||
-        static_cast<size_t>(after.as_fixnum()) >= specs.size() || before == after)
-      type_error(cx, order, "a (before . after) pair of distinct step indices");
-    orders.emplace_back(before.as_fixnum(), after.as_fixnum());
-  }
-  return run_children(cx, mode, specs, orders);
+  for (size_t i = 0; i < names.size(); ++i)
+    specs.push_back({names[i], thunks[i], codes[i], objects[i]});
+  return run_children(cx, mode, specs);
 }
 
 Value current_task(Ctx& cx, const Value*, int) {
@@ -172,7 +168,7 @@ void install_task_natives(Runtime& rt) {
   rt.define_native("%top-level", top_level, 3,
                    "(%top-level NAME THUNK CODE): runs THUNK as the root task of a new run.");
   rt.define_native("%run-children", run_children_native, 5,
-                   "(%run-children MODE NAMES THUNKS CODES ORDERS): behind seq, par, pursue, "
+                   "(%run-children MODE NAMES THUNKS CODES OBJECTS): behind seq, par, pursue, "
                    "try-all, try-in-order and partial-order.");
   rt.define_native("current-task", current_task, 0,
                    "The id of the task running this code, or nil outside a plan.");

@@ -58,46 +58,107 @@ succeeds; its value is the form's. All failing, or LIST empty: a composite-failu
                       (make-list (length ,items) :initial-element '(progn ,@body))
                       nil))))
 
-;; (:tag NAME FORMS...) runs FORMS as a task named (tagged NAME).
-(defun %tagged-task (name forms)
-  `(%run-children :seq '((tagged ,name)) (list (lambda () ,@forms)) '((progn ,@forms)) nil))
+;; Inside with-tags, (:tag NAME FORMS...) becomes (%run-tag NAME (lambda () FORMS...) 'CODE):
+;; it runs FORMS as a task named (tagged NAME), which the task object bound to NAME stands for.
+(defun %tag-form-p (form)
+  (and (consp form) (eq (car form) :tag) (consp (cdr form)) (symbolp (cadr form))))
+
+(defun %tag-step-p (form)
+  (and (consp form) (eq (car form) '%run-tag)))
+
+(defun %run-tag (object thunk code)
+  (%run-children :seq (list (list 'tagged (%task-object-name object))) (list thunk) (list code)
+                 (list object)))
 
 (defun %expand-tags (form)
   (cond ((atom form) form)
         ((eq (car form) 'quote) form)
-        ((and (eq (car form) :tag) (consp (cdr form)) (symbolp (cadr form)))
-         (%tagged-task (cadr form) (mapcar #'%expand-tags (cddr form))))
+        ((%tag-form-p form)
+         (let ((forms (mapcar #'%expand-tags (cddr form))))
+           `(%run-tag ,(cadr form) (lambda () ,@forms) '(progn ,@forms))))
         (t (let ((out nil) (p form))
              (loop while (consp p) do (push (%expand-tags (car p)) out) (setq p (cdr p)))
              (let ((l (nreverse out))) (if p (append l p) l))))))
 
+;; The names of the tags in FORM, however deep, first appearance first.
+(defun %tag-names (form)
+  (let ((names nil))
+    (labels ((walk (f)
+               (cond ((atom f))
+                     ((eq (car f) 'quote))
+                     (t (when (and (%tag-form-p f) (not (member (cadr f) names)))
+                          (push (cadr f) names))
+                        (loop while (consp f) do (walk (car f)) (setq f (cdr f)))))))
+      (walk form))
+    (nreverse names)))
+
 (defmacro with-tags (&body body)
-  "Runs BODY; each (:tag NAME FORMS...) in it runs FORMS as a task named (tagged NAME)."
-  `(progn ,@(mapcar #'%expand-tags body)))
+  "Runs BODY; each (:tag NAME FORMS...) in it runs FORMS as a task named (tagged NAME). As in
+CRAM, NAME is bound in BODY to that task's object (see status, suspend, partial-order), made
+before the task is; a tag run again rebinds its object to the new task."
+  `(let ,(mapcar (lambda (name) `(,name (%make-task-object ',name))) (%tag-names body))
+     ,@(mapcar #'%expand-tags body)))
+
+;; (:order BEFORE AFTER): AFTER (a task object) starts only once BEFORE has ended, or, if BEFORE
+;; is a fluent, once it has been pulsed (as in CRAM).
+(defun %order (before after ordering)
+  (unless (task-object-p after)
+    (error 'type-error :format-control "partial-order: in ~s, ~s is not a task (a with-tags tag)"
+                       :format-arguments (list ordering after)))
+  (%add-task-constraint after
+                        (cond ((task-object-p before) (task-dead before))
+                              ((fluent-p before) (fl-pulsed before))
+                              (t (error 'type-error
+                                        :format-control "partial-order: in ~s, ~s is neither a task (a with-tags tag) nor a fluent"
+                                        :format-arguments (list ordering before))))))
 
 (defmacro partial-order ((&rest steps) &rest orderings)
-  "Runs STEPS as parallel tasks, except that for each (:order A B) the step tagged B starts
-only once the step tagged A has ended. Steps are tagged with (:tag NAME FORMS...)."
-  (let* ((tags (loop for s in steps for i from 0
-                     when (and (consp s) (eq (car s) :tag)) collect (cons (cadr s) i)))
-         (names (loop for s in steps for i from 0
-                      collect (if (and (consp s) (eq (car s) :tag))
-                                  (list 'tagged (cadr s))
-                                  (list 'partial-order i))))
-         (bodies (loop for s in steps
-                       collect (if (and (consp s) (eq (car s) :tag)) (cddr s) (list s))))
-         (orders (mapcar (lambda (o)
-                           (unless (and (consp o) (eq (car o) :order) (= (length o) 3))
-                             (error "partial-order: expected (:order TAG-A TAG-B), got ~s" o))
-                           (let ((a (assoc (cadr o) tags)) (b (assoc (caddr o) tags)))
-                             (unless (and a b)
-                               (error "partial-order: ~s names a tag no step has" o))
-                             (cons (cdr a) (cdr b))))
-                         orderings)))
-    `(%run-children :par ',names
-                    (list ,@(mapcar (lambda (b) `(lambda () ,@(mapcar #'%expand-tags b))) bodies))
-                    ',(mapcar (lambda (b) `(progn ,@b)) bodies)
-                    ',orders)))
+  "Runs STEPS as parallel tasks, except that for each (:order A B) the task B starts only once
+the task A has ended. A and B are task objects, as with-tags binds them to its tags; steps
+that are tags, (:tag NAME FORMS...), are tasks (tagged NAME), others (partial-order I). Used
+outside with-tags, partial-order binds its own steps' tags."
+  (dolist (o orderings)
+    (unless (and (consp o) (eq (car o) :order) (= (length o) 3))
+      (error "partial-order: expected (:order TAG-A TAG-B), got ~s" o)))
+  (if (some #'%tag-form-p steps)
+      ;; Not inside with-tags: its own tags are the ones an ordering may name.
+      (let ((tags (mapcar #'cadr (remove-if-not #'%tag-form-p steps))))
+        (dolist (o orderings)
+          (dolist (x (cdr o))
+            (when (and (symbolp x) (not (member x tags)))
+              (error "partial-order: ~s names a tag no step has" o))))
+        `(with-tags (partial-order ,steps ,@orderings)))
+      (let ((names (loop for s in steps for i from 0
+                         collect (if (%tag-step-p s) `(tagged ,(cadr s)) `(partial-order ,i))))
+            (thunks (mapcar (lambda (s) (if (%tag-step-p s) (caddr s) `(lambda () ,s))) steps))
+            (codes (mapcar (lambda (s) (if (%tag-step-p s) (cadr (cadddr s)) s)) steps))
+            (objects (mapcar (lambda (s) (if (%tag-step-p s) (cadr s) nil)) steps)))
+        `(progn
+           ,@(mapcar (lambda (o) `(%order ,(cadr o) ,(caddr o) ',o)) orderings)
+           (%run-children :par ',names (list ,@thunks) ',codes (list ,@objects))))))
+
+(defun task-dead (task)
+  "A fluent that is true once TASK has ended: succeeded, failed or evaporated."
+  (fl-funcall (lambda (s) (and (member s '(:succeeded :failed :evaporated)) t)) (status task)))
+
+(defun suspend (task &key reason)
+  "CRAM's suspend: TASK and its subtree become :suspended at their next suspension point (a
+wait, their start, their end) and stay so until (wake-up TASK); their timers run on, and
+evaporation still ends them. REASON, a string, enters the trace."
+  (%suspend task reason))
+
+(defmacro with-task-suspended ((task &key reason) &body body)
+  "Suspends TASK, waits until it is suspended (or has ended), runs BODY, and wakes TASK up
+however BODY ends."
+  (let ((tk (gensym "task")))
+    `(let ((,tk ,task))
+       (unwind-protect
+            (progn
+              (suspend ,tk :reason ,reason)
+              (wait-for (fl-funcall (lambda (s) (and (member s '(:suspended :succeeded :failed :evaporated)) t))
+                                    (status ,tk)))
+              ,@body)
+         (wake-up ,tk)))))
 
 (defvar *run-start-hooks* nil
   "Functions called with no arguments before each top-level plan runs, in the order they were

@@ -81,6 +81,7 @@ TEST_F(SchedulerTest, ParWithAFailingChildRecordsEachTasksLife) {
             "failed");
   // (par 1) fails at 2 s: the root hears of it before anything else runs, evaporates (par 2)
   // (which unwinds from its wait) and then fails with (par 1)'s failure. (par 0) ended at 1.
+  // A task that waits stays :running, as in CRAM (only suspend makes it :suspended).
   const std::string failure = "jammed (in task ((par 1) (top-level anonymous)))";
   const std::vector<std::string> expected = {
       "0 task-created 1 ((top-level anonymous)) parent null",
@@ -88,24 +89,12 @@ TEST_F(SchedulerTest, ParWithAFailingChildRecordsEachTasksLife) {
       "0 task-created 2 ((par 0) (top-level anonymous)) parent 1",
       "0 task-created 3 ((par 1) (top-level anonymous)) parent 1",
       "0 task-created 4 ((par 2) (top-level anonymous)) parent 1",
-      "0 task-status 1 suspended",
       "0 task-status 2 running",
-      "0 task-status 2 suspended",
       "0 task-status 3 running",
-      "0 task-status 3 suspended",
       "0 task-status 4 running",
-      "0 task-status 4 suspended",
-      "1 task-status 2 running",
       "1 task-status 2 succeeded result nil error null type null",
-      "1 task-status 1 running",
-      "1 task-status 1 suspended",
-      "2 task-status 3 running",
       "2 task-status 3 failed result null error " + failure + " type plan-failure",
-      "2 task-status 1 running",
-      "2 task-status 1 suspended",
-      "2 task-status 4 running",
       "2 task-status 4 evaporated result null error null type null",
-      "2 task-status 1 running",
       "2 task-status 1 failed result null error " + failure + " type plan-failure",
   };
   EXPECT_EQ(task_events(plans().live_trace()), expected);
@@ -167,20 +156,25 @@ TEST_F(SchedulerTest, DeepRecursionInATaskIsALispError) {
   lisp.eval("(defun deep (n) (+ 1 (deep (+ n 1))))");
   // Which stack runs out first, the Lisp value stack or the C stack, depends on frame sizes
   // (sanitizer builds have larger ones); either way it is a stack-exhausted error in the task.
-  const std::string deep = error_of("(top-level (par (wait-duration 1) (deep 0)))");
-  EXPECT_EQ(deep.rfind("task-error: stack exhausted: ", 0), 0u) << deep;
+  // Its parent sees a task-error naming the task; the top-level plan's caller, the error itself.
+  const std::string deep =
+      ev("(top-level (handler-case (par (wait-duration 1) (deep 0))"
+         "  (task-error (e) (format nil \"~a: ~a\" (type-of (task-error-original e)) e))))");
+  EXPECT_EQ(deep.rfind("\"stack-exhausted: stack exhausted: ", 0), 0u) << deep;
   EXPECT_NE(deep.find("(in task ((par 1) (top-level anonymous)))"), std::string::npos) << deep;
+  const std::string at_top = error_of("(top-level (par (wait-duration 1) (deep 0)))");
+  EXPECT_EQ(at_top.rfind("stack-exhausted: stack exhausted: ", 0), 0u) << at_top;
   // C++ recursing over deep data (a fluent network nested two million deep) stops at the
   // task's own C stack guard: reading it, and whenever walking it before any read.
   lisp.eval(
       "(defvar chain (let ((f (make-fluent :value t)))"
       "  (dotimes (i 1000000) (setq f (fl-not (fl-not f)))) f))");
-  const std::string too_deep =
-      "stack exhausted: nesting too deep (the C stack is nearly used up) (in task ";
-  EXPECT_EQ(error_of("(top-level (seq (value chain)))"),
-            "task-error: " + too_deep + "((seq 0) (top-level anonymous)))");
+  const std::string too_deep = "stack exhausted: nesting too deep (the C stack is nearly used up)";
+  EXPECT_EQ(ev("(top-level (handler-case (seq (value chain)) (task-error (e) (format nil \"~a\" e))))"),
+            "\"" + too_deep + " (in task ((seq 0) (top-level anonymous)))\"");
+  EXPECT_EQ(error_of("(top-level (seq (value chain)))"), "stack-exhausted: " + too_deep);
   EXPECT_EQ(error_of("(top-level (pursue (whenever (chain) (wait-duration 1)) (wait-duration 1)))"),
-            "task-error: " + too_deep + "((pursue 0) (top-level anonymous)))");
+            "stack-exhausted: " + too_deep);
   // The runtime is intact afterwards.
   EXPECT_EQ(ev("(top-level (par 1 2))"), "(1 2)");
 }
