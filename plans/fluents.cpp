@@ -3,10 +3,11 @@
 // it is never stale. Waiters register on the leaves under what they wait for, and a change
 // wakes them ahead of the ready queue: a wait-for resumes on the very next scheduler step.
 // A pulse fluent (fl-pulsed) is true once per pulse of what it watches, as CRAM's is.
+#include "plans/fluents.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "plans/fluents.hpp"
 #include "plans/installers.hpp"
 #include "plans/plan_runtime.hpp"
 #include "runtime/errors.hpp"

@@ -244,6 +244,7 @@ void Scheduler::set_status(Ctx& cx, Task* t, TaskStatus s) {
     fields["reason"] = t->suspend_reason.as<String>()->data;
   recorder_.record(now_, "task-status", std::move(fields));
   if (!t->object.is_nil()) show_task_status(cx, t->object, s);
+  if (s == TaskStatus::Suspended && t->parent) wake(t->parent);  // it may wait for this
 }
 
 void Scheduler::record_end(Ctx& cx, Task* t) {
@@ -270,11 +271,22 @@ void Scheduler::wait(Ctx& cx) {
 
 void Scheduler::act_on_requests(Ctx& cx, Task* t) {
   if (t->suspend_requested && !t->evaporating) {
-    set_status(cx, t, TaskStatus::Suspended);
-    // Its children are suspended with it (those made since the request too).
+    // As in CRAM, its children (those made since the request too) are suspended first, and
+    // then the task itself: once it shows :suspended, its whole subtree is.
     for (Task* child : t->children) suspend(child, t->suspend_reason);
-    while (t->suspend_requested && !t->evaporating) Fiber::yield(cx);
-    if (!t->evaporating) set_status(cx, t, TaskStatus::Running);
+    auto children_suspended = [t] {
+      for (Task* child : t->children)
+        if (!has_ended(child->status) && !child->evaporating &&
+            child->status != TaskStatus::Suspended)
+          return false;
+      return true;
+    };
+    while (t->suspend_requested && !t->evaporating && !children_suspended()) Fiber::yield(cx);
+    if (t->suspend_requested && !t->evaporating) {
+      set_status(cx, t, TaskStatus::Suspended);
+      while (t->suspend_requested && !t->evaporating) Fiber::yield(cx);
+      if (!t->evaporating) set_status(cx, t, TaskStatus::Running);
+    }
   }
   if (t->evaporating && !t->unwinding) {
     t->unwinding = true;

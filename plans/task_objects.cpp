@@ -14,8 +14,8 @@ namespace arplan::plans {
 namespace {
 
 struct TaskObject {
-  Value name;                     // the tag's name
-  Value status;                   // a fluent holding :created, :running, ... :evaporated
+  Value name;                      // the tag's name
+  Value status;                    // a fluent holding :created, :running, ... :evaporated
   std::vector<Value> constraints;  // fluents that must be true before the task starts
   uint64_t run = 0;                // the task it stands for: run and id, 0 until it exists
   uint32_t id = 0;

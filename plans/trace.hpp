@@ -8,9 +8,12 @@
 // Every event has "ev" (its kind) and "t" (simulated seconds). The other keys by kind:
 //
 //   task-created  task, parent (id or null), path (sexp), name (sexp: the task's path element)
-//   task-status   task, status ("running" "suspended" "succeeded" "failed" "evaporated");
-//                 a terminal status also has result (sexp or null), error (the message, a
-//                 string, or null) and error-type (sexp: the condition type, or null)
+//   task-status   task, status ("running" "suspended" "succeeded" "failed" "evaporated"):
+//                 "running" once it starts, "suspended" and "running" again around a
+//                 suspension (a suspension given a reason has reason, a string); a waiting
+//                 task stays "running". A terminal status also has result (sexp or null),
+//                 error (the message, a string, or null) and error-type (sexp: the condition
+//                 type, or null)
 //   goal          task, goal (sexp, e.g. "(achieve (entity-picked-up cup-1))"), object (sexp or
 //                 null: the object designator's name the goal is about)
 //   designator    task, designator (id), class ("object" "location" "action"), description

@@ -107,6 +107,29 @@ TEST_F(SchedulerTest, ParWithAFailingChildRecordsEachTasksLife) {
   EXPECT_EQ(tasks[0]->ended_at, 2);
 }
 
+TEST_F(SchedulerTest, ASuspensionEntersTheTraceWithItsReason) {
+  EXPECT_EQ(
+      ev("(top-level (with-tags (par (:tag worker (wait-duration 3) 'done)"
+         "  (progn (wait-duration 0.5)"
+         "    (with-task-suspended (worker :reason \"the base moves\") (wait-duration 1))))))"),
+      "(done nil)");
+  // The worker (task 4) is suspended while the body runs; its wait's end (3 s) is not delayed.
+  std::vector<std::string> worker;
+  for (const TraceEvent& e : plans().live_trace().events) {
+    if (e.kind != "task-status" || text(e.fields.at("task")) != "4") continue;
+    std::ostringstream line;
+    line << e.time << " " << text(e.fields.at("status"));
+    if (e.fields.count("reason")) line << " because " << text(e.fields.at("reason"));
+    worker.push_back(line.str());
+  }
+  EXPECT_EQ(worker, (std::vector<std::string>{"0 running", "0.5 suspended because the base moves",
+                                              "1.5 running", "3 succeeded"}));
+  // A saved trace keeps the reason.
+  const std::string saved = trace_to_jsonl(plans().live_trace());
+  EXPECT_NE(saved.find("\"reason\": \"the base moves\", \"status\": \"suspended\""),
+            std::string::npos);
+}
+
 // A plan that uses every form, fluents and failures, with prints and a traced fluent.
 constexpr const char* kBusyPlan = R"(
 (defvar door (make-fluent :name 'door :traced t))
@@ -170,8 +193,9 @@ TEST_F(SchedulerTest, DeepRecursionInATaskIsALispError) {
       "(defvar chain (let ((f (make-fluent :value t)))"
       "  (dotimes (i 1000000) (setq f (fl-not (fl-not f)))) f))");
   const std::string too_deep = "stack exhausted: nesting too deep (the C stack is nearly used up)";
-  EXPECT_EQ(ev("(top-level (handler-case (seq (value chain)) (task-error (e) (format nil \"~a\" e))))"),
-            "\"" + too_deep + " (in task ((seq 0) (top-level anonymous)))\"");
+  EXPECT_EQ(
+      ev("(top-level (handler-case (seq (value chain)) (task-error (e) (format nil \"~a\" e))))"),
+      "\"" + too_deep + " (in task ((seq 0) (top-level anonymous)))\"");
   EXPECT_EQ(error_of("(top-level (seq (value chain)))"), "stack-exhausted: " + too_deep);
   EXPECT_EQ(error_of("(top-level (pursue (whenever (chain) (wait-duration 1)) (wait-duration 1)))"),
             "stack-exhausted: " + too_deep);
