@@ -106,11 +106,23 @@ Node* Analyzer::analyze_symbol(Value form) {
   if (s->is_keyword() || s == rt_.sym.t) return constant(form);
   VarAccess access;
   if (lookup(form, &access)) return variable_ref(access);
+  if (Value expansion; symbol_macro(s, &expansion)) return analyze(expansion);
   if (s->value.is_unbound()) rt_.load_deferred(cx_);
   if (s->is_constant() && !s->value.is_unbound()) return constant(s->value);
   auto* n = make<GlobalRefNode>();
   n->symbol = s;
   return n;
+}
+
+bool Analyzer::symbol_macro(Symbol* s, Value* expansion) {
+  for (Value p = s->plist; p.is_cons() && cdr(p).is_cons(); p = cdr(cdr(p))) {
+    if (car(p).is(Type::Symbol) && symbol_name(car(p)) == "%symbol-macro" &&
+        car(cdr(p)).is_cons()) {
+      *expansion = car(car(cdr(p)));
+      return true;
+    }
+  }
+  return false;
 }
 
 Node* Analyzer::analyze_progn(Value forms) {

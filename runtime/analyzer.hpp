@@ -91,6 +91,9 @@ class Analyzer {
   Node* analyze_defmacro(Value form);
   Node* analyze_function(Value form);
   Node* maybe_primitive(Symbol* s, Value args);
+  // A global symbol macro's expansion: define-symbol-macro keeps it, in a one-element list,
+  // under %symbol-macro on the symbol's plist.
+  static bool symbol_macro(Symbol* s, Value* expansion);
 
   void parse_lambda_list(Value list, LambdaList& out, bool destructuring);
   void parse_param(Value spec, Param& out, bool destructuring, bool optional_like, bool is_key);

@@ -193,6 +193,11 @@ Node* Analyzer::analyze_setq(Value form) {
       accesses_.push_back(&set->access);
       set->value = analyze(car(cdr(p)));
       sets.push_back(set);
+    } else if (Value expansion; symbol_macro(s, &expansion)) {
+      // Setting a symbol macro sets the place it stands for.
+      Value store = rt_.list({Value::object(rt_.intern("setf")), expansion, car(cdr(p))});
+      keep(store);
+      sets.push_back(analyze(store));
     } else {
       if (s->is_constant()) syntax_error("setq: cannot assign to the constant", name);
       auto* set = make<GlobalSetNode>();

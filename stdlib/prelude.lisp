@@ -77,6 +77,13 @@
   ;; Short form: (setf (accessor args...) v) becomes (updater args... v), which returns v.
   `(define-setf-expander* ,accessor (&rest args) v (append (list ',updater) args (list v))))
 
+(defmacro define-symbol-macro (name expansion)
+  "Makes NAME, where no lexical variable of that name is in scope, stand for EXPANSION: reading
+it evaluates EXPANSION, and setq or setf of it sets EXPANSION as a place."
+  (unless (and (symbolp name) name (not (keywordp name)) (not (eq name t)))
+    (error "define-symbol-macro: ~s is not a symbol that can name a variable" name))
+  `(progn (%put ',name '%symbol-macro (list ',expansion)) ',name))
+
 (defun %expand-setf (place value)
   (cond ((symbolp place) `(setq ,place ,value))
         ((and (consp place) (%setf-expander (car place)))

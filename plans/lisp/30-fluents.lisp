@@ -71,3 +71,13 @@ at the last true reading (at first, the one when it was made)."
 (defun fl< (a b) (fl-funcall #'< a b))
 (defun fl> (a b) (fl-funcall #'> a b))
 (defun fl= (a b) (fl-funcall #'= a b))
+
+(defmacro def-cpl-parameter (name &optional value doc)
+  "CRAM's def-cpl-parameter: a global parameter NAME kept in a traced fluent named NAME. NAME
+reads its value and (setf NAME V) changes it, so every change enters the trace; the fluent
+itself is hidden (use a variable holding a fluent for whenever and fluent networks)."
+  (let ((holder (intern (format nil "%cpl-parameter-~a" (symbol-name name)))))
+    `(progn
+       (defparameter ,holder (make-fluent :name ',name :value ,value :traced t) ,@(and doc (list doc)))
+       (define-symbol-macro ,name (value ,holder))
+       ',name)))
