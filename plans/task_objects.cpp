@@ -72,7 +72,10 @@ Value status(Ctx& cx, const Value* a, int) { return object_argument(cx, a[0]).st
 // (%add-task-constraint OBJECT FLUENT)
 Value add_constraint(Ctx& cx, const Value* a, int) {
   TaskObject& o = object_argument(cx, a[0]);
-  if (o.id != 0 && task_of_object(cx, o) && task_of_object(cx, o)->status != TaskStatus::Created)
+  // A task that ended may run again (a tag in a loop), rebinding the object; one that runs
+  // now is past ordering.
+  Task* t = task_of_object(cx, o);
+  if (t && t->status != TaskStatus::Created && !has_ended(t->status))
     simple_error(cx, "partial-order: the task " + std::string(symbol_name(o.name)) +
                          " has started already; order it before it runs");
   o.constraints.push_back(a[1]);

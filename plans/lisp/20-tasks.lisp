@@ -58,27 +58,54 @@ succeeds; its value is the form's. All failing, or LIST empty: a composite-failu
                       (make-list (length ,items) :initial-element '(progn ,@body))
                       nil))))
 
-;; Inside with-tags, (:tag NAME FORMS...) becomes (%run-tag NAME (lambda () FORMS...) 'CODE):
-;; it runs FORMS as a task named (tagged NAME), which the task object bound to NAME stands for.
+;; Inside with-tags, (:tag NAME FORMS...) becomes (%run-tag VAR 'NAME (lambda () FORMS...)
+;; 'CODE): it runs FORMS as a task named (tagged NAME), which the task object in VAR stands
+;; for. VAR is a variable of its own, not NAME: this Lisp is a Lisp-1, so binding NAME would
+;; hide a function of that name (a tag named perceive calling perceive). NAME refers to the
+;; task object where a task is expected instead: in (:order A B), (tag-task NAME), the first
+;; argument of suspend, wake-up, status, task-dead, task-object-path, with-task-suspended.
+(defparameter *task-argument-operators* '(suspend wake-up status task-dead task-object-path))
+
+(defun %tag-variable (name) (intern (format nil "%tag-~a" (symbol-name name))))
+
 (defun %tag-form-p (form)
   (and (consp form) (eq (car form) :tag) (consp (cdr form)) (symbolp (cadr form))))
 
 (defun %tag-step-p (form)
   (and (consp form) (eq (car form) '%run-tag)))
 
-(defun %run-tag (object thunk code)
-  (%run-children :seq (list (list 'tagged (%task-object-name object))) (list thunk) (list code)
-                 (list object)))
+(defun %run-tag (object name thunk code)
+  (%run-children :seq (list (list 'tagged name)) (list thunk) (list code) (list object)))
 
-(defun %expand-tags (form)
-  (cond ((atom form) form)
-        ((eq (car form) 'quote) form)
-        ((%tag-form-p form)
-         (let ((forms (mapcar #'%expand-tags (cddr form))))
-           `(%run-tag ,(cadr form) (lambda () ,@forms) '(progn ,@forms))))
-        (t (let ((out nil) (p form))
-             (loop while (consp p) do (push (%expand-tags (car p)) out) (setq p (cdr p)))
-             (let ((l (nreverse out))) (if p (append l p) l))))))
+(defmacro tag-task (name)
+  "Inside with-tags, the task object of the tag NAME."
+  (error "tag-task: ~s is not a tag of an enclosing with-tags" name))
+
+;; FORM with its tags run as tasks and the names in TAGS, where a task is expected, replaced
+;; by their objects' variables.
+(defun %expand-tags (form tags)
+  (flet ((ref (x) (if (and (symbolp x) (member x tags)) (%tag-variable x) x)))
+    (cond ((atom form) form)
+          ((eq (car form) 'quote) form)
+          ((%tag-form-p form)
+           (let ((forms (mapcar (lambda (f) (%expand-tags f tags)) (cddr form))))
+             `(%run-tag ,(%tag-variable (cadr form)) ',(cadr form) (lambda () ,@forms)
+                        '(progn ,@forms))))
+          ((and (eq (car form) 'tag-task) (consp (cdr form)) (member (cadr form) tags))
+           (%tag-variable (cadr form)))
+          (t (let ((p (cond ((and (member (car form) *task-argument-operators*) (consp (cdr form)))
+                             (list* (car form) (ref (cadr form)) (cddr form)))
+                            ((and (eq (car form) :order) (consp (cdr form)) (consp (cddr form))
+                                  (null (cdddr form)))
+                             (list :order (ref (cadr form)) (ref (caddr form))))
+                            ((and (eq (car form) 'with-task-suspended) (consp (cdr form))
+                                  (consp (cadr form)))
+                             (list* (car form) (cons (ref (car (cadr form))) (cdr (cadr form)))
+                                    (cddr form)))
+                            (t form)))
+                   (out nil))
+               (loop while (consp p) do (push (%expand-tags (car p) tags) out) (setq p (cdr p)))
+               (let ((l (nreverse out))) (if p (append l p) l)))))))
 
 ;; The names of the tags in FORM, however deep, first appearance first.
 (defun %tag-names (form)
@@ -94,23 +121,25 @@ succeeds; its value is the form's. All failing, or LIST empty: a composite-failu
 
 (defmacro with-tags (&body body)
   "Runs BODY; each (:tag NAME FORMS...) in it runs FORMS as a task named (tagged NAME). As in
-CRAM, NAME is bound in BODY to that task's object (see status, suspend, partial-order), made
-before the task is; a tag run again rebinds its object to the new task."
-  `(let ,(mapcar (lambda (name) `(,name (%make-task-object ',name))) (%tag-names body))
-     ,@(mapcar #'%expand-tags body)))
+CRAM, each tag has a task object, made before its task is: NAME stands for it in (:order A B),
+(tag-task NAME) and as the task argument of suspend, wake-up, status, task-dead,
+task-object-path and with-task-suspended. A tag run again rebinds its object to the new task."
+  (let ((tags (%tag-names body)))
+    `(let ,(mapcar (lambda (name) `(,(%tag-variable name) (%make-task-object ',name))) tags)
+       ,@(mapcar (lambda (f) (%expand-tags f tags)) body))))
 
 ;; (:order BEFORE AFTER): AFTER (a task object) starts only once BEFORE has ended, or, if BEFORE
 ;; is a fluent, once it has been pulsed (as in CRAM).
-(defun %order (before after ordering)
+(defun %order (before after)
   (unless (task-object-p after)
-    (error 'type-error :format-control "partial-order: in ~s, ~s is not a task (a with-tags tag)"
-                       :format-arguments (list ordering after)))
+    (error 'type-error :format-control "partial-order: (:order BEFORE AFTER) with AFTER ~s, which is not a task (a with-tags tag)"
+                       :format-arguments (list after)))
   (%add-task-constraint after
                         (cond ((task-object-p before) (task-dead before))
                               ((fluent-p before) (fl-pulsed before))
                               (t (error 'type-error
-                                        :format-control "partial-order: in ~s, ~s is neither a task (a with-tags tag) nor a fluent"
-                                        :format-arguments (list ordering before))))))
+                                        :format-control "partial-order: (:order BEFORE AFTER) with BEFORE ~s, which is neither a task (a with-tags tag) nor a fluent"
+                                        :format-arguments (list before))))))
 
 (defmacro partial-order ((&rest steps) &rest orderings)
   "Runs STEPS as parallel tasks, except that for each (:order A B) the task B starts only once
@@ -129,12 +158,12 @@ outside with-tags, partial-order binds its own steps' tags."
               (error "partial-order: ~s names a tag no step has" o))))
         `(with-tags (partial-order ,steps ,@orderings)))
       (let ((names (loop for s in steps for i from 0
-                         collect (if (%tag-step-p s) `(tagged ,(cadr s)) `(partial-order ,i))))
-            (thunks (mapcar (lambda (s) (if (%tag-step-p s) (caddr s) `(lambda () ,s))) steps))
-            (codes (mapcar (lambda (s) (if (%tag-step-p s) (cadr (cadddr s)) s)) steps))
+                         collect (if (%tag-step-p s) `(tagged ,(cadr (caddr s))) `(partial-order ,i))))
+            (thunks (mapcar (lambda (s) (if (%tag-step-p s) (cadddr s) `(lambda () ,s))) steps))
+            (codes (mapcar (lambda (s) (if (%tag-step-p s) (cadr (nth 4 s)) s)) steps))
             (objects (mapcar (lambda (s) (if (%tag-step-p s) (cadr s) nil)) steps)))
         `(progn
-           ,@(mapcar (lambda (o) `(%order ,(cadr o) ,(caddr o) ',o)) orderings)
+           ,@(mapcar (lambda (o) `(%order ,(cadr o) ,(caddr o))) orderings)
            (%run-children :par ',names (list ,@thunks) ',codes (list ,@objects))))))
 
 (defun task-dead (task)
