@@ -91,6 +91,9 @@ class Analyzer {
   Node* analyze_defmacro(Value form);
   Node* analyze_function(Value form);
   Node* maybe_primitive(Symbol* s, Value args);
+  // A global symbol macro's expansion: define-symbol-macro keeps it, in a one-element list,
+  // under %symbol-macro on the symbol's plist.
+  static bool symbol_macro(Symbol* s, Value* expansion);
 
   Value expand(Value expander, Value form);  // runs a macro's expander on form
   // The global `name` means where it appears (LispLibraries::resolve).
