@@ -1,6 +1,7 @@
 // The deterministic builtins: unification and term tests, escapes to Lisp (lisp-fun,
-// lisp-pred, format, lisp-type), list helpers, sorting, the bagof/setof helpers, and
-// assert/retract. Each is a C++ function over store cells; a false return is failure.
+// lisp-pred, format, lisp-type, generate-values, assert-type, string-concat), list helpers,
+// sorting, the bagof/setof and every/filter-bindings helpers, and assert/retract. Each is a
+// C++ function over store cells; a false return is failure.
 #include "reasoning/prolog/builtins.hpp"
 
 #include <algorithm>
@@ -39,16 +40,21 @@ namespace {
 
 // --- unification and term tests
 
+// = and CRAM's == (the fact (== ?x ?x)) are both unification.
 bool unify_(Machine& m, const Cell* a, int) { return m.h.unify(a[0], a[1]); }
+// ISO's ==, under a name of its own: variables are identical only to themselves.
 bool identical_(Machine& m, const Cell* a, int) { return m.h.identical(a[0], a[1]); }
 bool bound_(Machine& m, const Cell* a, int) { return !is_ref(m.h.deref(a[0])); }
 bool ground_(Machine& m, const Cell* a, int) { return m.h.ground(a[0]); }
 
+// CRAM's equal: Lisp's equal when both sides are ground (so 1 and 1.0 differ, strings
+// compare by content), unification otherwise.
 bool lisp_equal_(Machine& m, const Cell* a, int) {
+  if (!m.h.ground(a[0]) || !m.h.ground(a[1])) return m.h.unify(a[0], a[1]);
   Ctx& cx = m.cx();
-  std::unordered_map<uint32_t, Value> names;  // shared, so one variable is one symbol
-  Value x = m.h.to_lisp(cx, a[0], names);
-  Value y = m.h.to_lisp(cx, a[1], names);
+  StackMark mark(cx);
+  Value x = cx.push(m.to_lisp(a[0]));
+  Value y = cx.push(m.to_lisp(a[1]));
   return equal(cx, x, y);
 }
 
@@ -77,6 +83,12 @@ bool lisp_fun_(Machine& m, const Cell* a, int n) {
   return m.h.unify(a[n - 1], m.from_lisp(r));
 }
 
+// Calls (FUNCTION ARGS...) given as cells and unifies the result with `result`.
+bool lisp_fun_of(Machine& m, const std::vector<Cell>& call, Cell result) {
+  Value r = call_lisp(m, call.data(), static_cast<int>(call.size()));
+  return m.h.unify(result, m.from_lisp(r));
+}
+
 bool lisp_pred_(Machine& m, const Cell* a, int n) { return call_lisp(m, a, n).truthy(); }
 
 bool format_(Machine& m, const Cell* a, int n) {
@@ -89,13 +101,61 @@ bool format_(Machine& m, const Cell* a, int n) {
   return true;
 }
 
-bool lisp_type_(Machine& m, const Cell* a, int) {
+Value call_named(Machine& m, const char* fn, std::initializer_list<Value> args) {
   Ctx& cx = m.cx();
   StackMark mark(cx);
   Value* argv = cx.sp;
-  cx.push(m.to_lisp(a[0]));
-  Value type = cx.call(cx.rt.intern("type-of")->value, argv, 1);
+  for (Value v : args) cx.push(v);
+  return cx.call(cx.rt.intern(fn)->value, argv, static_cast<int>(args.size()));
+}
+
+bool is_of_type(Machine& m, Cell object, Cell type) {
+  Ctx& cx = m.cx();
+  StackMark mark(cx);
+  Value x = cx.push(m.to_lisp(object));
+  return call_named(m, "typep", {x, m.to_lisp(type)}).truthy();
+}
+
+// As CRAM's: (lisp-type OBJECT ?type) binds type-of; with the type given it is typep, so an
+// object is of its supertypes too. An unbound object has no type.
+bool lisp_type_(Machine& m, const Cell* a, int) {
+  if (is_ref(m.h.deref(a[0]))) return false;
+  if (m.h.ground(a[0]) && m.h.ground(a[1])) return is_of_type(m, a[0], a[1]);
+  if (!is_ref(m.h.deref(a[1]))) return false;
+  Value type = call_named(m, "type-of", {m.to_lisp(a[0])});
   return m.h.unify(a[1], m.from_lisp(type));
+}
+
+// (assert-type OBJECT TYPE TAG): CRAM's type assertion in rules. CRAM checks only under
+// *break-on-lisp-errors*; Lisp errors always travel out of this engine, so it always checks.
+bool assert_type_(Machine& m, const Cell* a, int) {
+  if (is_of_type(m, a[0], a[1])) return true;
+  Ctx& cx = m.cx();
+  signal_error(cx, cx.rt.sym.type_error,
+               "[" + print_to_string(cx, m.to_lisp(a[2]), false) +
+                   "]: " + print_to_string(cx, m.to_lisp(a[0])) + " had to be of type " +
+                   print_to_string(cx, m.to_lisp(a[1])));
+}
+
+// (generate-values ?values (FUNCTION ARGS...)): calls the generator and binds its result.
+bool generate_values_(Machine& m, const Cell* a, int) {
+  std::vector<Cell> call;
+  Cell g = m.h.deref(a[1]);
+  if (!is_cons(g) || !list_elements(m, g, &call))
+    goal_error(m, m.cx().rt.sym.type_error, "expected a generator call (FUNCTION ARGS...)");
+  return lisp_fun_of(m, call, a[0]);
+}
+
+// (string-concat S1 S2 ?s): CRAM concatenates bound strings and refuses to split one.
+bool string_concat_(Machine& m, const Cell* a, int) {
+  if (is_ref(m.h.deref(a[0])) || is_ref(m.h.deref(a[1])))
+    goal_error(m, m.cx().rt.sym.error, "both strings must be bound (splitting is not supported)");
+  Ctx& cx = m.cx();
+  StackMark mark(cx);
+  Value x = cx.push(m.to_lisp(a[0]));
+  Value y = cx.push(m.to_lisp(a[1]));
+  Value s = call_named(m, "concatenate", {Value::object(cx.rt.intern("string")), x, y});
+  return m.h.unify(a[2], m.from_lisp(s));
 }
 
 // --- lists
@@ -129,6 +189,19 @@ bool nth_(Machine& m, const Cell* a, int) {
     c = m.h.deref(m.h.at(cell_index(c) + 1));
   }
   return false;
+}
+
+// (take N LIST ?prefix): the first N elements, or all of a shorter list, as CRAM's lazy-take.
+bool take_(Machine& m, const Cell* a, int) {
+  Value n = atom_value(m.h.deref(a[0]));
+  if (!n.is_fixnum()) goal_error(m, m.cx().rt.sym.type_error, "the count is not an integer");
+  std::vector<Cell> prefix;
+  Cell c = m.h.deref(a[1]);
+  for (int64_t k = n.as_fixnum(); k > 0 && is_cons(c); --k) {
+    prefix.push_back(m.h.at(cell_index(c)));
+    c = m.h.deref(m.h.at(cell_index(c) + 1));
+  }
+  return m.h.unify(a[2], make_list(m, prefix));
 }
 
 bool sort_(Machine& m, const Cell* a, int) {
@@ -217,6 +290,65 @@ bool bagof_groups_(Machine& m, const Cell* a, int) {
   return m.h.unify(a[1], make_list(m, groups));
 }
 
+// --- every and filter-bindings
+
+// A copy of t in the store in which each variable with an entry in `map` becomes that entry;
+// other variables become fresh ones when `rename` is set and stay shared otherwise. The walk
+// keeps its own stack, so long lists need no C stack.
+Cell copy_term(Machine& m, Cell t, std::unordered_map<uint32_t, Cell>& map, bool rename) {
+  uint32_t root = m.h.alloc(1);
+  std::vector<std::pair<Cell, uint32_t>> todo{{t, root}};  // (source, destination cell)
+  while (!todo.empty()) {
+    auto [src, dst] = todo.back();
+    todo.pop_back();
+    Cell c = m.h.deref(src);
+    if (is_ref(c)) {
+      uint32_t var = cell_index(c);
+      auto it = map.find(var);
+      if (it != map.end()) {
+        c = it->second;
+      } else if (rename) {
+        c = make_ref(m.h.new_var());
+        map.emplace(var, c);
+      }
+    } else if (is_cons(c)) {
+      uint32_t pair = m.h.alloc(2);
+      todo.emplace_back(m.h.at(cell_index(c) + 1), pair + 1);
+      todo.emplace_back(m.h.at(cell_index(c)), pair);
+      c = make_cons(pair);
+    }
+    m.h.at(dst) = c;
+  }
+  return m.h.at(root);
+}
+
+// (%copy-term T ?copy): T with every variable renamed, for filter-bindings.
+bool copy_term_(Machine& m, const Cell* a, int) {
+  std::unordered_map<uint32_t, Cell> map;
+  return m.h.unify(a[1], copy_term(m, a[0], map, true));
+}
+
+// (%term-variables T ?vars): the unbound variables of T, each once, in order.
+bool term_variables_(Machine& m, const Cell* a, int) {
+  std::vector<uint32_t> vars;
+  variables_of(m, a[0], &vars);
+  std::vector<Cell> refs;
+  for (uint32_t v : vars) refs.push_back(make_ref(v));
+  return m.h.unify(a[1], make_list(m, refs));
+}
+
+// (%instance VARS PATTERN VALUES ?goal): PATTERN with each of VARS replaced by the value at
+// its place in VALUES; other variables stay shared, so every's pattern keeps them constant.
+bool instance_(Machine& m, const Cell* a, int) {
+  std::vector<Cell> vars, values;
+  if (!list_elements(m, a[0], &vars) || !list_elements(m, a[2], &values) ||
+      vars.size() != values.size())
+    return false;
+  std::unordered_map<uint32_t, Cell> map;
+  for (size_t k = 0; k < vars.size(); ++k) map.emplace(cell_index(m.h.deref(vars[k])), values[k]);
+  return m.h.unify(a[3], copy_term(m, a[1], map, false));
+}
+
 // --- assert and retract (dynamic predicates only)
 
 // Splits a clause term (HEAD) or (<- HEAD BODY...) into Lisp head and body.
@@ -297,7 +429,8 @@ bool retractall_(Machine& m, const Cell* a, int) {
 
 void install_builtins(Database& db) {
   db.define_builtin("=", 2, unify_);
-  db.define_builtin("==", 2, identical_);
+  db.define_builtin("==", 2, unify_);
+  db.define_builtin("identical", 2, identical_);
   db.define_builtin("equal", 2, lisp_equal_);
   db.define_builtin("bound", 1, bound_);
   db.define_builtin("ground", 1, ground_);
@@ -307,12 +440,19 @@ void install_builtins(Database& db) {
     db.define_builtin("format", n, format_);
   }
   db.define_builtin("lisp-type", 2, lisp_type_);
+  db.define_builtin("assert-type", 3, assert_type_);
+  db.define_builtin("generate-values", 2, generate_values_);
+  db.define_builtin("string-concat", 3, string_concat_);
+  db.define_builtin("take", 3, take_);
   db.define_builtin("length", 2, length_);
   db.define_builtin("%nth", 3, nth_);
   db.define_builtin("sort", 2, sort_);
   db.define_builtin("sort", 3, sort_by_);
   db.define_builtin("%bagof-split", 4, bagof_split_);
   db.define_builtin("%bagof-groups", 2, bagof_groups_);
+  db.define_builtin("%copy-term", 2, copy_term_);
+  db.define_builtin("%term-variables", 2, term_variables_);
+  db.define_builtin("%instance", 4, instance_);
   db.define_builtin("assert", 1, assertz_);
   db.define_builtin("assertz", 1, assertz_);
   db.define_builtin("asserta", 1, asserta_);

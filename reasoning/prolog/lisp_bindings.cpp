@@ -147,6 +147,10 @@ Value def_fact_group_(Ctx& cx, const Value* args, int) {
   return name;
 }
 
+Value condition_type_p_(Ctx& cx, const Value* args, int) {
+  return cx.rt.condition_type_p(args[0]) ? Value::object(cx.rt.sym.t) : Value::nil();
+}
+
 Value inferences_(Ctx& cx, const Value*, int) {
   return cx.rt.make_integer(cx, static_cast<int64_t>(Machine::inferences));
 }
@@ -180,6 +184,8 @@ void install_prolog(Runtime& rt) {
                    "Computes every element of a lazy list; returns it as an ordinary list.");
   rt.define_native("%def-fact-group", def_fact_group_, 4,
                    "(%def-fact-group NAME EXTENDABLE CLAUSES LIBRARY-P): behind def-fact-group.");
+  rt.define_native("%prolog-condition-type-p", condition_type_p_, 1,
+                   "Whether a symbol names a condition type, for instance-of.");
   rt.define_native("prolog-inferences", inferences_, 0,
                    "The number of Prolog predicate calls made so far, for benchmarks.");
   run_on_main_stack(rt, [&] { eval_source(rt.main(), kPrologLispSource, "prolog.lisp"); });

@@ -54,13 +54,13 @@ TEST_F(Builtins, BoundAndGround) {
   EXPECT_EQ(all("(ground (f (g 1) \"s\"))"), "(nil)");
 }
 
-TEST_F(Builtins, IdenticalVersusUnifiable) {
-  EXPECT_EQ(all("(== (a b) (a b))"), "(nil)");
-  EXPECT_EQ(all("(== ?x ?y)"), "nil");
-  EXPECT_EQ(all("(== ?x ?x)"), "(nil)");
-  EXPECT_EQ(all("(== 1 1.0)"), "nil");
-  EXPECT_EQ(all("(== \"a\" \"a\")"), "(nil)");
-  EXPECT_EQ(all("(and (= ?x ?y) (== ?x ?y))"), "(((?y . ?x)))");
+TEST_F(Builtins, IdenticalIsIsoIdentity) {
+  EXPECT_EQ(all("(identical (a b) (a b))"), "(nil)");
+  EXPECT_EQ(all("(identical ?x ?y)"), "nil");
+  EXPECT_EQ(all("(identical ?x ?x)"), "(nil)");
+  EXPECT_EQ(all("(identical 1 1.0)"), "nil");
+  EXPECT_EQ(all("(identical \"a\" \"a\")"), "(nil)");
+  EXPECT_EQ(all("(and (= ?x ?y) (identical ?x ?y))"), "(((?y . ?x)))");
 }
 
 TEST_F(Builtins, Equal) {
@@ -104,8 +104,8 @@ TEST_F(Builtins, Findall) {
 }
 
 TEST_F(Builtins, FindallCopiesFreshVariables) {
-  EXPECT_EQ(all("(and (findall (?a ?a) (member ?_ (1 2)) ((?p ?q) (?r ?s))) (== ?p ?q) "
-                "(thnot (== ?p ?r)))")
+  EXPECT_EQ(all("(and (findall (?a ?a) (member ?_ (1 2)) ((?p ?q) (?r ?s))) (identical ?p ?q) "
+                "(thnot (identical ?p ?r)))")
                 .substr(0, 2),
             "((");
 }

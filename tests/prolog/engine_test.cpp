@@ -71,7 +71,8 @@ TEST_F(Engine, MillionDeepRecursionSucceeds) {
 
 TEST_F(Engine, DeepStructuresNeedNoCStack) {
   EXPECT_EQ(values("?n", "(and (make-list 200000 ?l) (length ?l ?n))"), "(200000)");
-  EXPECT_TRUE(proves("(and (make-list 100000 ?l) (make-list 100000 ?m) (== ?l ?m) (= ?l ?m))"));
+  EXPECT_TRUE(
+      proves("(and (make-list 100000 ?l) (make-list 100000 ?m) (identical ?l ?m) (= ?l ?m))"));
 }
 
 TEST_F(Engine, InfiniteRecursionHitsTheDepthLimit) {
