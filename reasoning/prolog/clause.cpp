@@ -51,6 +51,8 @@ class Compiler {
   void finish(VarNames* names) {
     for (auto& [i, offset] : arg_offsets_) c_->code[i].args = c_->cells.data() + offset;
     c_->nvars = nvars_;
+    c_->single_call =
+        c_->code.size() == 2 && c_->code[0].op == Op::Call && c_->code[1].op == Op::Proceed;
     if (names) *names = names_;
   }
 

@@ -61,6 +61,8 @@ struct Clause {
   // Logical update view: a call sees the clauses alive at the generation it started in.
   uint64_t born = 0;
   uint64_t erased = std::numeric_limits<uint64_t>::max();
+  // The body is one call and nothing after it: the solver runs it without a frame.
+  bool single_call = false;
   uint32_t refs = 0;           // clause sets holding it
   FactGroup* group = nullptr;  // null for asserted clauses
   Predicate* pred = nullptr;

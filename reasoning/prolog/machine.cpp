@@ -18,17 +18,24 @@ Cell call_key(const TermStore& h, Cell a) {
   return is_ref(a) ? kVarKey : is_cons(a) ? kConsKey : atom_key(a);
 }
 
-// Keys of the call's first arguments, computed only where some clause could disagree.
-[[gnu::always_inline]] inline int call_keys(const TermStore& h, const ClauseSet* set,
-                                            const Cell* args, int n, Cell* keys) {
+// Keys of the call's first arguments, computed only where some clause could disagree. Returns
+// the mask of the arguments whose key can reject a clause (bound here, keyed by some clause).
+[[gnu::always_inline]] inline unsigned call_keys(const TermStore& h, const ClauseSet* set,
+                                                 const Cell* args, int n, Cell* keys) {
   int nk = n < kKeyArgs ? n : kKeyArgs;
-  for (int k = 0; k < nk; ++k) keys[k] = set->key_mask & (1u << k) ? call_key(h, args[k]) : kVarKey;
-  return nk;
+  unsigned live = 0;
+  for (int k = 0; k < nk; ++k) {
+    keys[k] = set->key_mask & (1u << k) ? call_key(h, args[k]) : kVarKey;
+    if (keys[k] != kVarKey) live |= 1u << k;
+  }
+  return live;
 }
 
-[[gnu::always_inline]] inline bool keys_match(const Clause* c, const Cell* keys, int n) {
-  for (int k = 0; k < n; ++k)
-    if (keys[k] != kVarKey && c->keys[k] != kVarKey && c->keys[k] != keys[k]) return false;
+[[gnu::always_inline]] inline bool keys_match(const Clause* c, const Cell* keys, unsigned live) {
+  for (; live; live &= live - 1) {
+    int k = __builtin_ctz(live);
+    if (c->keys[k] != kVarKey && c->keys[k] != keys[k]) return false;
+  }
   return true;
 }
 
@@ -134,7 +141,7 @@ Cell Machine::put(const Cell* tp, uint32_t fb) {
   uint32_t at = first;
   for (;;) {
     const Cell* pair = tp + cell_index(t);
-    Cell car = put(pair, fb);
+    Cell car = put_arg(pair, fb);  // inline for an atom or variable, a call for a cons
     h.at(at) = car;
     tp = pair + 1;
     t = *tp;
@@ -168,7 +175,11 @@ bool Machine::unify_head(const Cell* tp, Cell x, uint32_t fb) {
     if (!is_cons(x)) return false;
     const Cell* pair = tp + cell_index(t);
     uint32_t j = cell_index(x);
-    if (!unify_head(pair, h.at(j), fb)) return false;
+    Cell car = *pair;
+    if (is_ref(car) && template_var_first(car))
+      h.at(fb + template_var_number(car)) = h.at(j);  // the common car, without a call
+    else if (!unify_head(pair, h.at(j), fb))
+      return false;
     tp = pair + 1;
     x = h.at(j + 1);
   }
@@ -246,14 +257,14 @@ bool Machine::backtrack() {
         std::copy(argstack_.begin() + c.args, argstack_.begin() + c.args + n, args_);
         const ClauseSet* set = c.set;
         Cell keys[kKeyArgs];
-        int nk = call_keys(h, set, args_, n, keys);
+        unsigned live = call_keys(h, set, args_, n, keys);
         auto clause_at = [&](uint32_t pos) {
           return set->clauses[c.bucket ? (*c.bucket)[pos] : pos];
         };
         const Clause* now = clause_at(c.pos);
         uint32_t pos = c.pos + 1;
         while (pos < c.end &&
-               (!clause_at(pos)->alive_at(c.gen) || !keys_match(clause_at(pos), keys, nk)))
+               (!clause_at(pos)->alive_at(c.gen) || !keys_match(clause_at(pos), keys, live)))
           ++pos;
         auto height = static_cast<uint32_t>(choices_.size() - 1);
         depth_ = c.depth;
@@ -304,6 +315,19 @@ bool Machine::enter(const Clause* c, uint32_t cut_b, const Instr* ret) {
     pc_ = ret;
     return true;
   }
+  if (c->single_call) {
+    // The frame would be popped by its own last call at once: build the call's arguments
+    // here and leave the call to call_pending. Depth counts it as if the frame were made.
+    if (depth_ >= options_.depth_limit) [[unlikely]]
+      depth_exceeded(c->pred);
+    const Instr* i = c->code.data();
+    for (int k = 0; k < i->nargs; ++k) args_[k] = put_arg(&i->args[k], fb);
+    goal_ = i;
+    ++depth_;
+    pc_ = ret;
+    pending_ = i;
+    return true;
+  }
   push_frame(ret, fb, cut_b, c->pred);
   pc_ = c->code.data();
   return true;
@@ -319,7 +343,7 @@ void Machine::poll() {
     signal_error(*cx_, cx_->rt.sym.interrupted, "interrupted");
 }
 
-bool Machine::call(Predicate* p, int n) {
+[[gnu::always_inline]] inline bool Machine::call(Predicate* p, int n) {
   ++inferences;
   if (--poll_countdown_ == 0) poll();
   switch (p->kind) {
@@ -341,13 +365,13 @@ bool Machine::call_clauses(Predicate* p, int n) {
   }
   uint64_t gen = db_->generation;
   Cell keys[kKeyArgs];
-  int nk = call_keys(h, set, args_, n, keys);
+  unsigned live = call_keys(h, set, args_, n, keys);
   const Bucket* bucket = nullptr;
   auto end = static_cast<uint32_t>(set->clauses.size());
   if (end >= kIndexFrom) {
     // Pick the bound argument with the fewest candidates.
-    for (int k = 0; k < nk; ++k) {
-      if (keys[k] == kVarKey) continue;
+    for (unsigned rest = live; rest; rest &= rest - 1) {
+      int k = __builtin_ctz(rest);
       ArgIndex* ix = const_cast<ClauseSet*>(set)->index_for(k);
       if (!ix) continue;
       auto it = ix->buckets.find(keys[k]);
@@ -358,15 +382,28 @@ bool Machine::call_clauses(Predicate* p, int n) {
       }
     }
   }
-  auto clause_at = [&](uint32_t pos) { return set->clauses[bucket ? (*bucket)[pos] : pos]; };
-  auto skip = [&](uint32_t pos) {
-    while (pos < end && (!clause_at(pos)->alive_at(gen) || !keys_match(clause_at(pos), keys, nk)))
-      ++pos;
-    return pos;
+  // Clauses of a predicate no one asserts into are all alive: a fact group's redefinition
+  // makes a new set, so only dynamic predicates need the generation test.
+  bool dynamic = p->dynamic;
+  auto usable = [&](const Clause* c) {
+    return (!dynamic || c->alive_at(gen)) && keys_match(c, keys, live);
   };
-  uint32_t first = skip(0);
-  if (first == end) return false;
-  uint32_t second = skip(first + 1);
+  uint32_t first = 0, second = 0;
+  if (bucket) {
+    const uint32_t* at = bucket->data();
+    const std::vector<Clause*>& all = set->clauses;
+    while (first < end && !usable(all[at[first]])) ++first;
+    if (first == end) return false;
+    second = first + 1;
+    while (second < end && !usable(all[at[second]])) ++second;
+  } else {
+    Clause* const* all = set->clauses.data();
+    while (first < end && !usable(all[first])) ++first;
+    if (first == end) return false;
+    second = first + 1;
+    while (second < end && !usable(all[second])) ++second;
+  }
+  auto clause_at = [&](uint32_t pos) { return set->clauses[bucket ? (*bucket)[pos] : pos]; };
   auto height = static_cast<uint32_t>(choices_.size());
   if (second < end) {
     push_choice(ChoiceKind::Clauses, pc_);
@@ -381,6 +418,15 @@ bool Machine::call_clauses(Predicate* p, int n) {
     c.depth = depth_;
   }
   return enter(clause_at(first), height, pc_);
+}
+
+bool Machine::call_pending() {
+  while (pending_) {
+    const Instr* i = pending_;
+    pending_ = nullptr;
+    if (!call(i->pred, i->nargs)) return false;
+  }
+  return true;
 }
 
 bool Machine::call_native(Predicate* p, int n) {
@@ -472,10 +518,14 @@ Value Machine::current_goal() {
 }
 
 bool Machine::run() {
+  bool ok = !pending_ || call_pending();  // a clause entered by backtrack() may leave a call
   for (;;) {
+    while (!ok) {
+      if (!backtrack()) return false;
+      ok = !pending_ || call_pending();
+    }
     const Instr* i = pc_++;
     uint32_t fb = frames_[cur_].fb;
-    bool ok = true;
     switch (i->op) {
       case Op::Call:
         goal_ = i;
@@ -489,7 +539,7 @@ bool Machine::run() {
           cur_ = f.parent;
           frames_.pop_back();
         }
-        ok = call(i->pred, i->nargs);
+        ok = call(i->pred, i->nargs) && (!pending_ || call_pending());
         break;
       case Op::Meta:
         ok = meta_call(i, fb);
@@ -542,7 +592,6 @@ bool Machine::run() {
         findall_end(i, fb, &ok);
         break;
     }
-    if (!ok && !backtrack()) return false;
   }
 }
 

@@ -132,6 +132,10 @@ class Machine {
   bool enter(const Clause* c, uint32_t cut_b, const Instr* ret);
   void push_frame(const Instr* ret, uint32_t fb, uint32_t cut_b, const Predicate* p);
   uint32_t depth_ = 0;  // depth of the frame making the current call
+  // A single-call body entered without a frame: its call, made by the loop that called the
+  // clause (call_pending), so tail recursion never nests C calls.
+  const Instr* pending_ = nullptr;
+  bool call_pending();
   void findall_end(const Instr* i, uint32_t fb, bool* ok);
   [[noreturn]] void undefined(const Predicate* p);
   [[noreturn, gnu::noinline]] void depth_exceeded(const Predicate* p);
