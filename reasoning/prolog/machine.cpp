@@ -21,11 +21,11 @@ Cell call_key(const TermStore& h, Cell a) {
 // Keys of the call's first arguments, computed only where some clause could disagree. Returns
 // the mask of the arguments whose key can reject a clause (bound here, keyed by some clause).
 [[gnu::always_inline]] inline unsigned call_keys(const TermStore& h, const ClauseSet* set,
-                                                 const Cell* args, int n, Cell* keys) {
-  int nk = n < kKeyArgs ? n : kKeyArgs;
+                                                 const Cell* args, Cell* keys) {
   unsigned live = 0;
-  for (int k = 0; k < nk; ++k) {
-    keys[k] = set->key_mask & (1u << k) ? call_key(h, args[k]) : kVarKey;
+  for (unsigned mask = set->key_mask; mask; mask &= mask - 1) {  // bits only below the arity
+    int k = __builtin_ctz(mask);
+    keys[k] = call_key(h, args[k]);
     if (keys[k] != kVarKey) live |= 1u << k;
   }
   return live;
@@ -155,7 +155,8 @@ Cell Machine::put(const Cell* tp, uint32_t fb) {
   }
 }
 
-bool Machine::unify_head(const Cell* tp, Cell x, uint32_t fb) {
+// The head unifier, inlined where clauses are entered; nested cars go through unify_head.
+[[gnu::always_inline]] inline bool Machine::unify_head_inline(const Cell* tp, Cell x, uint32_t fb) {
   for (;;) {
     Cell t = *tp;
     if (is_ref(t)) {
@@ -183,6 +184,10 @@ bool Machine::unify_head(const Cell* tp, Cell x, uint32_t fb) {
     tp = pair + 1;
     x = h.at(j + 1);
   }
+}
+
+bool Machine::unify_head(const Cell* tp, Cell x, uint32_t fb) {
+  return unify_head_inline(tp, x, fb);
 }
 
 bool Machine::match_head(const Clause* c, const Cell* args) {
@@ -257,7 +262,7 @@ bool Machine::backtrack() {
         std::copy(argstack_.begin() + c.args, argstack_.begin() + c.args + n, args_);
         const ClauseSet* set = c.set;
         Cell keys[kKeyArgs];
-        unsigned live = call_keys(h, set, args_, n, keys);
+        unsigned live = call_keys(h, set, args_, keys);
         auto clause_at = [&](uint32_t pos) {
           return set->clauses[c.bucket ? (*c.bucket)[pos] : pos];
         };
@@ -308,7 +313,7 @@ bool Machine::enter(const Clause* c, uint32_t cut_b, const Instr* ret) {
     Cell t = c->cells[k];
     if (is_ref(t) && template_var_first(t))
       h.at(fb + template_var_number(t)) = args_[k];  // the common case, without a call
-    else if (!unify_head(&c->cells[k], args_[k], fb))
+    else if (!unify_head_inline(&c->cells[k], args_[k], fb))
       return false;
   }
   if (c->code.empty()) {
@@ -365,7 +370,7 @@ bool Machine::call_clauses(Predicate* p, int n) {
   }
   uint64_t gen = db_->generation;
   Cell keys[kKeyArgs];
-  unsigned live = call_keys(h, set, args_, n, keys);
+  unsigned live = call_keys(h, set, args_, keys);
   const Bucket* bucket = nullptr;
   auto end = static_cast<uint32_t>(set->clauses.size());
   if (end >= kIndexFrom) {

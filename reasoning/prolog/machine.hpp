@@ -124,6 +124,7 @@ class Machine {
     return frame + 1 == frames_.size() && (choices_.empty() || frame >= choices_.back().frames);
   }
   bool unify_head(const Cell* tp, Cell x, uint32_t fb);
+  bool unify_head_inline(const Cell* tp, Cell x, uint32_t fb);
   bool call(Predicate* p, int n);
   bool call_clauses(Predicate* p, int n);
   bool call_native(Predicate* p, int n);
