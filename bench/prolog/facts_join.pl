@@ -9,3 +9,4 @@ bench(Count) :- between(1, Count, _), pairs(_), fail.
 bench(_).
 :- initialization(main, main).
 main :- make_events(10000), bench(500), pairs(N), format("~w~n", [N]).
+% => 9998

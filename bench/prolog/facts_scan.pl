@@ -9,3 +9,4 @@ bench(Count) :- between(1, Count, _), moving(_), fail.
 bench(_).
 :- initialization(main, main).
 main :- make_events(10000), bench(1000), moving(N), format("~w~n", [N]).
+% => 6667

@@ -9,3 +9,4 @@ bench(Count) :- range(1, 30, L), between(1, Count, _), nrev(L, _), fail.
 bench(_).
 :- initialization(main, main).
 main :- bench(100000), range(1, 30, L), nrev(L, [First|_]), format("~w~n", [First]).
+% => 30

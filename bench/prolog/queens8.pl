@@ -10,3 +10,4 @@ bench(Count) :- between(1, Count, _), queens(8, _), fail.
 bench(_).
 :- initialization(main, main).
 main :- bench(100), findall(Q, queens(8, Q), All), length(All, N), format("~w~n", [N]).
+% => 92

@@ -60,6 +60,9 @@ TEST_F(CramBuiltins, FilterBindingsKeepsOnlyTheNamedVariables) {
   EXPECT_EQ(all("(filter-bindings ?x (member (?x ?y) ((1 a) (2 b))))"), "(((?x . 1)) ((?x . 2)))");
   EXPECT_EQ(all("(filter-bindings (?x) (= ?x ?y) (= ?y 3))"), "(((?x . 3)))");
   EXPECT_EQ(all("(and (filter-bindings ?x (= ?y 1)) (= ?y 2))"), "(((?y . 2)))");
+  // CRAM's own open case (its version fails): the goals ran on a copy, so ?y is free again.
+  EXPECT_EQ(all("(and (filter-bindings ?x (== ?x ?y)) (== ?y 23) (== ?x 42))"),
+            "(((?x . 42) (?y . 23)))");
 }
 
 TEST_F(CramBuiltins, Reduce) {
@@ -132,6 +135,12 @@ TEST_F(CramBuiltins, InstanceOf) {
             "(((?c ");
   EXPECT_NE(query_error("(instance-of no-such-type ?x)").find("no structure or condition type"),
             std::string::npos);
+}
+
+TEST_F(CramBuiltins, LispTypeWithABoundTypeIsTypep) {
+  EXPECT_EQ(all("(lisp-type 3 number)"), "(nil)");
+  EXPECT_EQ(all("(lisp-type 3 string)"), "nil");
+  EXPECT_EQ(all("(lisp-type ?x symbol)"), "nil");  // an unbound variable has no type
 }
 
 TEST_F(CramBuiltins, AssertType) {
