@@ -13,19 +13,19 @@ namespace {
 constexpr uint32_t kNoFrame = UINT32_MAX;
 constexpr size_t kIndexFrom = 8;  // smaller predicates are scanned with key checks only
 
-Cell call_key(const TermStore& h, Cell a) {
-  a = h.deref(a);
-  return is_ref(a) ? kVarKey : is_cons(a) ? kConsKey : atom_key(a);
-}
+Cell call_key(Cell a) { return is_ref(a) ? kVarKey : is_cons(a) ? kConsKey : atom_key(a); }
 
 // Keys of the call's first arguments, computed only where some clause could disagree. Returns
 // the mask of the arguments whose key can reject a clause (bound here, keyed by some clause).
+// Those arguments are left dereferenced, so head unification starts at the value; that is
+// safe because the bindings followed are older than the call.
 [[gnu::always_inline]] inline unsigned call_keys(const TermStore& h, const ClauseSet* set,
-                                                 const Cell* args, Cell* keys) {
+                                                 Cell* args, Cell* keys) {
   unsigned live = 0;
   for (unsigned mask = set->key_mask; mask; mask &= mask - 1) {  // bits only below the arity
     int k = __builtin_ctz(mask);
-    keys[k] = call_key(h, args[k]);
+    args[k] = h.deref(args[k]);
+    keys[k] = call_key(args[k]);
     if (keys[k] != kVarKey) live |= 1u << k;
   }
   return live;
