@@ -188,7 +188,9 @@ void install_prolog(Runtime& rt) {
                    "Whether a symbol names a condition type, for instance-of.");
   rt.define_native("prolog-inferences", inferences_, 0,
                    "The number of Prolog predicate calls made so far, for benchmarks.");
-  run_on_main_stack(rt, [&] { eval_source(rt.main(), kPrologLispSource, "prolog.lisp"); });
+  run_on_main_stack(rt, [&] {
+    eval_library_source(rt.main(), kPrologLispSource, "reasoning/prolog/prolog.lisp");
+  });
 }
 
 }  // namespace arplan
