@@ -139,10 +139,16 @@ Value format_message(Ctx& cx, Value control, const Value* args, int nargs) {
   return cx.call(format, base, nargs + 2);
 }
 
+// Code names condition types by quoted symbols, which the analyser never sees as references to
+// a deferred library's definitions: an unknown type loads the pending libraries first.
+bool condition_type_known(Ctx& cx, Value type) {
+  return cx.rt.condition_type_p(type) || (cx.rt.load_deferred(cx) && cx.rt.condition_type_p(type));
+}
+
 // Initargs (:key value ...) into the condition's slot plist; :format-control and
 // :format-arguments make its message as for simple-error.
 Value make_condition_from(Ctx& cx, Value type, const Value* initargs, int n) {
-  if (!cx.rt.condition_type_p(type))
+  if (!condition_type_known(cx, type))
     type_error(cx, type, "a condition type (see define-condition)");
   StackMark mark(cx);
   Value& slots = cx.push(vector_to_list(cx.rt, initargs, static_cast<size_t>(n)));
