@@ -32,6 +32,7 @@ find_package(GTest REQUIRED)
 
 add_subdirectory(runtime)
 add_subdirectory(stdlib)
+add_subdirectory(embedding)
 add_subdirectory(reasoning/prolog)
 add_subdirectory(plans)
 if(ARPLAN_BUILD_SIM)

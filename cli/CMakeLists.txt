@@ -1,16 +1,19 @@
-# Layer 7: the rpl program.
+# Layer 7: the rpl program. arplan_rpl_lisp is what each of its interpreters can call, a library
+# of its own so that tests/sandbox probes the same natives.
+add_library(arplan_rpl_lisp STATIC rpl_lisp.cpp sim_loader.cpp)
+target_link_libraries(arplan_rpl_lisp PUBLIC arplan_interpreter arplan_prolog arplan_plans
+                      PRIVATE ${CMAKE_DL_LIBS})
 add_executable(rpl
   golden_test_command.cpp
   main.cpp
   projection.cpp
   repl.cpp
   run_command.cpp
-  sim_loader.cpp
   trace_command.cpp
 )
 # The simulator module resolves the runtime's symbols against rpl itself (sim/sim_module.hpp).
 set_target_properties(rpl PROPERTIES ENABLE_EXPORTS ON)
-target_link_libraries(rpl PRIVATE arplan_interpreter arplan_prolog arplan_plans)
+target_link_libraries(rpl PRIVATE arplan_rpl_lisp arplan_interpreter arplan_prolog arplan_plans)
 find_path(EDITLINE_INCLUDE editline/readline.h REQUIRED)
 find_library(EDITLINE_LIBRARY edit REQUIRED)
 target_include_directories(rpl PRIVATE ${EDITLINE_INCLUDE})

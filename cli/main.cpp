@@ -10,10 +10,9 @@
 #include "cli/plan_commands.hpp"
 #include "cli/projection.hpp"
 #include "cli/repl.hpp"
+#include "cli/rpl_lisp.hpp"
 #include "cli/sim_loader.hpp"
-#include "plans/plans.hpp"
-#include "reasoning/prolog/prolog.hpp"
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 namespace {
 
@@ -121,9 +120,7 @@ int run(int argc, char** argv) {
 
   try {
     arplan::Interpreter lisp(options);
-    arplan::install_prolog(lisp.runtime());
-    arplan::install_plans(lisp.runtime());
-    arplan::cli::define_use_world(lisp);
+    arplan::cli::install_rpl_lisp(lisp);
     if (!file.empty()) {
       if (options.sandboxed) {
         // The sandbox keeps Lisp code away from files; the file named on the command line is

@@ -2,10 +2,9 @@
 
 #include <ostream>
 
+#include "cli/rpl_lisp.hpp"
 #include "cli/sim_loader.hpp"
 #include "plans/plan_runtime.hpp"
-#include "plans/plans.hpp"
-#include "reasoning/prolog/prolog.hpp"
 
 namespace arplan::cli {
 
@@ -18,9 +17,7 @@ bool project(const ProjectionRequest& request, Projection& out, std::ostream& er
   }
   out.lisp = std::make_unique<Interpreter>();
   Interpreter& lisp = *out.lisp;
-  install_prolog(lisp.runtime());
-  install_plans(lisp.runtime());
-  define_use_world(lisp);
+  install_rpl_lisp(lisp);
   if (!sim->install_projection(lisp.runtime(), request.world_file, request.seed, error)) {
     err << error << "\n";
     return false;
@@ -53,25 +50,6 @@ bool project(const ProjectionRequest& request, Projection& out, std::ostream& er
   out.duration = plans.scheduler().now();
   out.trace = &plans.live_trace();
   return true;
-}
-
-void define_use_world(Interpreter& lisp) {
-  lisp.define_native(
-      "use-world",
-      [](Interpreter& in, const Args& args) {
-        const std::string file = in.to_string(args[0]);
-        const int64_t seed = args.size() > 1 ? in.to_integer(args[1]) : 1;
-        if (seed < 0) in.call("error", {in.string("use-world: the seed must be at least 0")});
-        std::string error;
-        const sim::SimModule* sim = load_sim_module(error);
-        if (!sim ||
-            !sim->install_projection(in.runtime(), file, static_cast<uint64_t>(seed), error))
-          in.call("error", {in.string("~a"), in.string(error)});
-        return in.symbol("t");
-      },
-      Arity(1, 2),
-      "(use-world FILE &optional (SEED 1)): project later top-level plans in the world of FILE, "
-      "its random source seeded with SEED.");
 }
 
 }  // namespace arplan::cli

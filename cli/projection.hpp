@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
+#include "embedding/interpreter.hpp"
 #include "plans/trace.hpp"
-#include "runtime/interpreter.hpp"
 
 namespace arplan::cli {
 
@@ -31,9 +31,5 @@ struct Projection {
 // top-level plan. Returns false, having written why to `err`, when the run could not start
 // (no simulator, a bad world or plan file, no top-level plan); a plan that fails is a result.
 bool project(const ProjectionRequest& request, Projection& out, std::ostream& err);
-
-// Defines (use-world FILE &optional (SEED 1)) for the REPL and scripts: later top-level plans
-// are projected in the world of FILE.
-void define_use_world(Interpreter& lisp);
 
 }  // namespace arplan::cli

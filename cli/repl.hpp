@@ -2,7 +2,7 @@
 // complete, Tab completion of symbols, :commands, and Ctrl-C interrupting a running evaluation.
 #pragma once
 
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 namespace arplan::cli {
 

@@ -3,11 +3,11 @@
 #include <iostream>
 
 #include "cli/plan_commands.hpp"
+#include "embedding/interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "plans/trace_io.hpp"
 #include "reasoning/prolog/prolog.hpp"
-#include "runtime/interpreter.hpp"
 
 namespace arplan::cli {
 

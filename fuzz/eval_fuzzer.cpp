@@ -8,7 +8,7 @@
 #include <streambuf>
 #include <string_view>
 
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 namespace {
 

@@ -17,6 +17,3 @@ add_library(arplan_runtime STATIC
 target_include_directories(arplan_runtime PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(arplan_runtime PUBLIC Boost::context)
 
-# Layer 1, the embedding API (runtime/interpreter.hpp): the runtime with its library installed.
-add_library(arplan_interpreter STATIC interpreter.cpp)
-target_link_libraries(arplan_interpreter PUBLIC arplan_stdlib arplan_runtime)

@@ -35,6 +35,10 @@ std::string arity_text(int min, int max) {
 
 Value call_native(Ctx& cx, Value f, Value* base, int nargs, const SourcePos* site) {
   auto* n = f.as<Native>();
+  // The sandbox's only gate: refused before the arguments are even looked at, so a sandboxed
+  // program learns nothing about the file it named.
+  if (n->access == NativeAccess::FileSystem && cx.rt.sandboxed)
+    refuse_file_access(cx, function_name(cx, f), site);
   if (nargs < n->min_args || (n->max_args >= 0 && nargs > n->max_args))
     arity_error(cx, f, nargs, arity_text(n->min_args, n->max_args), site);
   cx.frames.push_back({f, site});

@@ -1,6 +1,11 @@
 // The evaluator's own natives: calling (funcall, apply), evaluation (eval, macroexpand),
 // definitions (%defmacro, %defun, %defparameter), multiple values, conditions, catch/throw,
-// load, and the fiber yield primitive. Special-operator symbols are marked here too.
+// load and the natives the sandbox refuses, and the fiber yield primitive. Special-operator
+// symbols are marked here too.
+#include <algorithm>
+#include <string_view>
+#include <vector>
+
 #include "runtime/analyzer.hpp"
 #include "runtime/eval.hpp"
 #include "runtime/fiber.hpp"
@@ -260,6 +265,19 @@ Value native_load(Ctx& cx, const Value* args, int) {
   return load_file(cx, as_string(cx, args[0])->data);
 }
 
+// The sandbox tests ask the running program, not a list kept by hand, which natives it refuses.
+Value native_file_system_natives(Ctx& cx, const Value*, int) {
+  std::vector<std::string_view> names;
+  for (const auto& [name, s] : cx.rt.symbol_table())
+    if (s->value.is(Type::Native) && s->value.as<Native>()->access == NativeAccess::FileSystem)
+      names.push_back(name);
+  std::sort(names.begin(), names.end());
+  Value out = Value::nil();
+  for (auto n = names.rbegin(); n != names.rend(); ++n)
+    out = cx.rt.cons(Value::object(cx.rt.intern(*n)), out);
+  return out;
+}
+
 Value native_yield(Ctx& cx, const Value*, int) {
   Fiber::yield(cx);
   return Value::nil();
@@ -377,7 +395,11 @@ void install_evaluator(Runtime& rt) {
   rt.define_native("conditionp", native_conditionp, 1, "(conditionp x) is true for conditions.");
   rt.define_native("%condition-typep", native_typep_condition, 2,
                    "Whether a condition is of a type (or an (or ...) of types).");
-  rt.define_native("load", native_load, 1, "(load \"file.rpl\") evaluates a file.");
+  rt.define_native("load", native_load, 1, "(load \"file.rpl\") evaluates a file.",
+                   NativeAccess::FileSystem);
+  rt.define_native("%file-system-natives", native_file_system_natives, 0,
+                   "The names of the natives that declare file-system access (and so are "
+                   "refused under the sandbox), sorted.");
   rt.define_native("yield", native_yield, 0,
                    "(yield) suspends the current task fiber; the scheduler resumes it later.");
   rt.define_native("%qq-list", native_qq_list, Arity::at_least(0), "Quasiquote's list.");

@@ -97,6 +97,11 @@ void simple_error(Ctx& cx, std::string message) {
   signal_error(cx, cx.rt.sym.simple_error, std::move(message));
 }
 
+void refuse_file_access(Ctx& cx, std::string_view who, const SourcePos* site) {
+  signal_error_at(cx, site ? *site : SourcePos{}, cx.rt.sym.file_error,
+                  std::string(who) + ": file access is disabled in the sandbox");
+}
+
 void type_error(Ctx& cx, Value datum, std::string_view expected) {
   std::string shown = print_to_string(cx, datum, true);
   if (shown.size() > 200) shown = shown.substr(0, 200) + "...";

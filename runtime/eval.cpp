@@ -360,8 +360,7 @@ Value eval_source(Ctx& cx, std::string_view text, std::string_view file) {
 }
 
 Value load_file(Ctx& cx, const std::string& path) {
-  if (cx.rt.sandboxed)
-    signal_error(cx, cx.rt.sym.file_error, "load: file access is disabled in this interpreter");
+  if (cx.rt.sandboxed) refuse_file_access(cx, "load");  // a host's load_file on a sandbox
   std::ifstream in(path, std::ios::binary);
   if (!in) signal_error(cx, cx.rt.sym.file_error, "load: cannot open " + path);
   std::stringstream buffer;

@@ -232,9 +232,11 @@ void Runtime::define_special(std::string_view name, Value v) {
   s->value = v;
 }
 
-Value Runtime::make_native(Value name, NativeFn fn, Arity arity, const char* doc) {
+Value Runtime::make_native(Value name, NativeFn fn, Arity arity, const char* doc,
+                           NativeAccess access) {
   auto* n = heap_.make<Native>(Type::Native);
   n->fn = fn;
+  n->access = access;
   n->name = name;
   n->min_args = static_cast<int16_t>(arity.min);
   n->max_args = static_cast<int16_t>(arity.max);
@@ -242,9 +244,10 @@ Value Runtime::make_native(Value name, NativeFn fn, Arity arity, const char* doc
   return Value::object(n);
 }
 
-Value Runtime::define_native(std::string_view name, NativeFn fn, Arity arity, const char* doc) {
+Value Runtime::define_native(std::string_view name, NativeFn fn, Arity arity, const char* doc,
+                             NativeAccess access) {
   Symbol* s = intern(name);
-  Value n = make_native(Value::object(s), fn, arity, doc);
+  Value n = make_native(Value::object(s), fn, arity, doc, access);
   s->value = n;
   return n;
 }

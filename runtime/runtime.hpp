@@ -1,6 +1,6 @@
 // The interpreter's state (Runtime) and one thread of Lisp execution on it (Ctx). This is the
 // native API that every layer's built-in functions are written against; hosts use the smaller
-// embedding API in runtime/interpreter.hpp.
+// embedding API in embedding/interpreter.hpp.
 //
 // Rooting rule: the collector runs only at safe points, which are function calls into Lisp.
 // A native that keeps a freshly allocated Value in a C++ local across cx.call(...) must first
@@ -170,9 +170,13 @@ class Runtime {
   void define_global(std::string_view name, Value v);
   void define_special(std::string_view name, Value v);  // like defparameter
 
-  // --- natives: `define_native("car", fn, 1, "doc")`
-  Value define_native(std::string_view name, NativeFn fn, Arity arity, const char* doc);
-  Value make_native(Value name, NativeFn fn, Arity arity, const char* doc);
+  // --- natives: `define_native("car", fn, 1, "doc")`; one that touches the file system says
+  // so, `define_native("load", fn, 1, "doc", NativeAccess::FileSystem)`, and the sandbox
+  // refuses it before it runs.
+  Value define_native(std::string_view name, NativeFn fn, Arity arity, const char* doc,
+                      NativeAccess access = NativeAccess::HeapOnly);
+  Value make_native(Value name, NativeFn fn, Arity arity, const char* doc,
+                    NativeAccess access = NativeAccess::HeapOnly);
 
   // --- allocation (never collects)
   Value cons(Value car, Value cdr);
@@ -268,6 +272,9 @@ void charge_step_slow(Ctx& cx);
 [[noreturn]] void signal_error_at(Ctx& cx, const SourcePos& pos, Symbol* condition_type,
                                   std::string message);
 [[noreturn]] void simple_error(Ctx& cx, std::string message);
+// The sandbox's one refusal: a file-error "WHO: file access is disabled in the sandbox".
+[[noreturn]] void refuse_file_access(Ctx& cx, std::string_view who,
+                                     const SourcePos* site = nullptr);
 
 inline Cons* as_cons(Ctx& cx, Value v) {
   if (!v.is_cons()) type_error(cx, v, "a cons");

@@ -170,6 +170,12 @@ struct Ctx;
 struct Native;
 using NativeFn = Value (*)(Ctx& cx, const Value* args, int nargs);
 
+// What a native reaches beyond the Lisp heap, declared when it is registered. Every native that
+// opens, reads, writes or even looks for a file declares FileSystem, and the sandbox refuses
+// those in one place before they run (call_native in apply.cpp), so no native repeats the check
+// and none can word it differently. tests/sandbox probes the undeclared ones.
+enum class NativeAccess : uint8_t { HeapOnly, FileSystem };
+
 struct Native : Object {
   NativeFn fn;
   void* data = nullptr;                // host state for std::function natives
@@ -177,6 +183,7 @@ struct Native : Object {
   Value name;
   int16_t min_args = 0;
   int16_t max_args = -1;  // -1: any number
+  NativeAccess access = NativeAccess::HeapOnly;
   const char* doc = "";
 };
 

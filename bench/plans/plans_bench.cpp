@@ -9,11 +9,11 @@
 #include <string>
 #include <thread>
 
+#include "embedding/interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "reasoning/prolog/prolog.hpp"
 #include "runtime/fiber.hpp"
-#include "runtime/interpreter.hpp"
 #include "sim/manipulation.hpp"
 #include "sim/navigation.hpp"
 #include "sim/perception.hpp"

@@ -2,7 +2,7 @@
 // and catch a Lisp error as a C++ exception.
 #include <iostream>
 
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 int main() {
   arplan::Interpreter lisp;

@@ -17,6 +17,12 @@ add_test(NAME cli.sandbox_keeps_lisp_from_files COMMAND rpl --sandbox -e "(load 
 set_tests_properties(cli.sandbox_keeps_lisp_from_files PROPERTIES
                      PASS_REGULAR_EXPRESSION "file access is disabled")
 
+add_test(NAME cli.sandbox_refuses_every_file_native
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox.sh $<TARGET_FILE:rpl>
+                 ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl)
+set_tests_properties(cli.sandbox_refuses_every_file_native PROPERTIES
+                     PASS_REGULAR_EXPRESSION "all rpl sandbox checks passed")
+
 add_test(NAME cli.step_budget_flag COMMAND rpl --max-steps 1000 -e "(loop)")
 set_tests_properties(cli.step_budget_flag PROPERTIES PASS_REGULAR_EXPRESSION "step budget exhausted")
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
+#include "embedding/interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "reasoning/prolog/prolog.hpp"
 #include "runtime/errors.hpp"
-#include "runtime/interpreter.hpp"
 
 namespace arplan::plans {
 namespace {

@@ -8,11 +8,11 @@
 #include <variant>
 #include <vector>
 
+#include "embedding/interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "plans/trace_io.hpp"
 #include "reasoning/prolog/prolog.hpp"
-#include "runtime/interpreter.hpp"
 
 namespace arplan::plans {
 namespace {

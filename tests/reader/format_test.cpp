@@ -1,7 +1,7 @@
 // format's directives, each against the output Common Lisp gives, and its errors.
 #include <gtest/gtest.h>
 
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 namespace arplan {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 namespace arplan {
 namespace {

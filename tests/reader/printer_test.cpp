@@ -9,9 +9,9 @@
 #include <limits>
 #include <random>
 
+#include "embedding/interpreter.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/fiber.hpp"
-#include "runtime/interpreter.hpp"
 #include "runtime/reader.hpp"
 
 namespace arplan {

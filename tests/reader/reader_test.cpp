@@ -7,8 +7,8 @@
 #include <cmath>
 #include <functional>
 
+#include "embedding/interpreter.hpp"
 #include "runtime/errors.hpp"
-#include "runtime/interpreter.hpp"
 #include "runtime/printer.hpp"
 
 namespace arplan {

@@ -1,5 +1,4 @@
 add_executable(runtime_tests
-  embedding_test.cpp
   fiber_test.cpp
   gc_test.cpp
   limits_test.cpp

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "embedding/interpreter.hpp"
 #include "runtime/errors.hpp"
 #include "runtime/eval.hpp"
-#include "runtime/interpreter.hpp"
 #include "runtime/printer.hpp"
 
 namespace arplan {

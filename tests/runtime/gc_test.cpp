@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 namespace arplan {
 namespace {

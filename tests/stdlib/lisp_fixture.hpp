@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 namespace arplan {
 

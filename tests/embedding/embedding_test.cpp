@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 namespace arplan {
 namespace {
@@ -112,6 +112,37 @@ TEST(Embedding, SandboxForbidsLoad) {
   Interpreter lisp(options);
   EXPECT_EQ(lisp.print(lisp.eval("(handler-case (load \"/etc/passwd\") (file-error () :denied))")),
             ":denied");
+}
+
+TEST(Embedding, ANativeDeclaredToTouchFilesRunsOnlyOutsideTheSandbox) {
+  for (bool sandboxed : {false, true}) {
+    Interpreter::Options options;
+    options.sandboxed = sandboxed;
+    Interpreter lisp(options);
+    int runs = 0;
+    lisp.define_native(
+        "read-map",
+        [&runs](Interpreter& in, const Args&) {
+          ++runs;
+          return in.symbol("t");
+        },
+        1, "Reads a map file.", NativeAccess::FileSystem);
+    EXPECT_EQ(lisp.print(lisp.eval("(%file-system-natives)")), "(load read-map)");
+    if (!sandboxed) {
+      EXPECT_EQ(lisp.print(lisp.eval("(read-map \"kitchen.map\")")), "t");
+      EXPECT_EQ(runs, 1);
+      continue;
+    }
+    try {
+      lisp.eval("(read-map \"kitchen.map\")", "host.rpl");
+      ADD_FAILURE() << "read-map ran in the sandbox";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.condition_type(), "file-error");
+      EXPECT_EQ(e.message(), "read-map: file access is disabled in the sandbox");
+      EXPECT_EQ(std::string(e.what()).rfind("host.rpl:1:1: ", 0), 0u) << e.what();
+    }
+    EXPECT_EQ(runs, 0);
+  }
 }
 
 TEST(Embedding, CompletionListsDefinedSymbols) {

@@ -44,7 +44,7 @@ class Interpreter {
  public:
   struct Options {
     Limits limits;
-    bool sandboxed = false;          // no file system access from Lisp (load, files)
+    bool sandboxed = false;          // refuse every native declared NativeAccess::FileSystem
     std::ostream* output = nullptr;  // *standard-output*; std::cout when null
     std::ostream* errors = nullptr;  // *error-output*; std::cerr when null
   };
@@ -59,7 +59,10 @@ class Interpreter {
   Handle load_file(const std::string& path);
 
   using HostFunction = std::function<Handle(Interpreter&, const Args&)>;
-  void define_native(std::string_view name, HostFunction fn, Arity arity, std::string doc);
+  // A native that touches the file system must pass NativeAccess::FileSystem: a sandboxed
+  // interpreter then refuses it before it runs, with the same error as every other such native.
+  void define_native(std::string_view name, HostFunction fn, Arity arity, std::string doc,
+                     NativeAccess access = NativeAccess::HeapOnly);
 
   Handle call(std::string_view function_name, const Args& args);
   Handle call(const Handle& function, const Args& args);

@@ -1,6 +1,6 @@
 // The embedding API over Runtime: evaluation on the large main stack, host natives through
 // std::function, and Lisp conditions turned into arplan::Error at the boundary.
-#include "runtime/interpreter.hpp"
+#include "embedding/interpreter.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -117,10 +117,10 @@ Handle Interpreter::load_file(const std::string& path) {
 }
 
 void Interpreter::define_native(std::string_view name, HostFunction fn, Arity arity,
-                                std::string doc) {
+                                std::string doc, NativeAccess access) {
   host_functions_.push_back(std::make_unique<HostFunction>(std::move(fn)));
   docs_.push_back(std::make_unique<std::string>(std::move(doc)));
-  Value native = rt_->define_native(name, host_trampoline, arity, docs_.back()->c_str());
+  Value native = rt_->define_native(name, host_trampoline, arity, docs_.back()->c_str(), access);
   native.as<Native>()->data = host_functions_.back().get();
 }
 

@@ -1,0 +1,3 @@
+add_executable(embedding_tests embedding_test.cpp)
+target_link_libraries(embedding_tests PRIVATE arplan_interpreter GTest::gtest_main)
+gtest_discover_tests(embedding_tests DISCOVERY_TIMEOUT 60)
