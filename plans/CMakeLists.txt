@@ -20,6 +20,6 @@ add_custom_command(
 
 find_package(nlohmann_json CONFIG REQUIRED)
 add_library(arplan_plans STATIC ${PLAN_SOURCES} ${PLAN_LISP_CPP})
-target_include_directories(arplan_plans PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(arplan_plans PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(arplan_plans PUBLIC arplan_interpreter arplan_prolog
                       PRIVATE nlohmann_json::nlohmann_json)

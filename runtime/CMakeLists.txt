@@ -14,6 +14,8 @@ add_library(arplan_runtime STATIC
   runtime.cpp
   stack_regions.cpp
 )
-target_include_directories(arplan_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(arplan_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+# Hosts compile the headers too, so they get C++20 with the target.
+target_compile_features(arplan_runtime PUBLIC cxx_std_20)
 target_link_libraries(arplan_runtime PUBLIC Boost::context)
 

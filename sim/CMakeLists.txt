@@ -52,7 +52,7 @@ set(SIM_OBJECTS $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim
 set(SIM_SYSTEM_LIBRARIES ${Simbody_LIBRARIES} fcl ccd PNG::PNG Threads::Threads)
 
 add_library(arplan_sim STATIC ${SIM_OBJECTS})
-target_include_directories(arplan_sim PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(arplan_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(arplan_sim PUBLIC arplan_runtime arplan_plans Eigen3::Eigen Threads::Threads
                       PRIVATE ${SIM_SYSTEM_LIBRARIES})
 

@@ -47,8 +47,7 @@ struct SandboxedLisp {
 std::vector<std::string> natives(Interpreter& lisp, NativeAccess access) {
   std::vector<std::string> names;
   for (const auto& [name, s] : lisp.runtime().symbol_table())
-    if (s->value.is(Type::Native) && s->value.as<Native>()->access == access)
-      names.push_back(name);
+    if (s->value.is(Type::Native) && s->value.as<Native>()->access == access) names.push_back(name);
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -123,10 +122,12 @@ TEST(Sandbox, EveryNativeThatDeclaresFileAccessIsRefusedWithTheOneErrorAndTouche
 
 TEST(Sandbox, TheRefusalIsALispFileErrorAtTheCallersPosition) {
   SandboxedLisp s;
-  EXPECT_EQ(s.lisp.print(s.lisp.eval(
-                "(handler-case (load \"/etc/hostname\") (file-error (c) (format nil \"~a\" c)))"),
-                         false),
-            "load: file access is disabled in the sandbox");
+  EXPECT_EQ(
+      s.lisp.print(
+          s.lisp.eval(
+              "(handler-case (load \"/etc/hostname\") (file-error (c) (format nil \"~a\" c)))"),
+          false),
+      "load: file access is disabled in the sandbox");
   try {
     s.lisp.eval("\n  (load \"/etc/hostname\")", "plan.rpl");
     FAIL() << "load ran in the sandbox";
