@@ -13,11 +13,11 @@
 #include <thread>
 #include <vector>
 
+#include "embedding/interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "reasoning/prolog/prolog.hpp"
 #include "runtime/fiber.hpp"
-#include "runtime/interpreter.hpp"
 #include "sim/manipulation.hpp"
 #include "sim/navigation.hpp"
 #include "sim/perception.hpp"

@@ -18,6 +18,12 @@ add_test(NAME cli.sandbox_keeps_lisp_from_files
          COMMAND ${expect_exit} 1 "file access is disabled" $<TARGET_FILE:rpl> --sandbox
                  -e "(load \"/etc/hostname\")")
 
+add_test(NAME cli.sandbox_refuses_every_file_native
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sandbox.sh $<TARGET_FILE:rpl>
+                 ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl)
+set_tests_properties(cli.sandbox_refuses_every_file_native PROPERTIES
+                     PASS_REGULAR_EXPRESSION "all rpl sandbox checks passed")
+
 # An error inside the plan layer's Lisp, called from -e, is reported first at the -e form.
 add_test(NAME cli.library_error_names_the_eval_form
          COMMAND ${expect_exit} 1 "^-e:1:1: error: make-designator: the class 1 is not a symbol$"

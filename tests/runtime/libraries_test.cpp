@@ -5,8 +5,8 @@
 
 #include <sstream>
 
+#include "embedding/interpreter.hpp"
 #include "runtime/eval.hpp"
-#include "runtime/interpreter.hpp"
 
 namespace arplan {
 namespace {

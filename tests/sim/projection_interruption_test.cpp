@@ -3,10 +3,10 @@
 // match the plan's clock from then on.
 #include <gtest/gtest.h>
 
+#include "embedding/interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "reasoning/prolog/prolog.hpp"
-#include "runtime/interpreter.hpp"
 #include "sim/projection.hpp"
 #include "sim/robot_spec.hpp"
 #include "sim_test_worlds.hpp"
