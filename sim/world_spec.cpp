@@ -6,6 +6,8 @@
 #include <limits>
 #include <set>
 
+#include "sim/robot_spec.hpp"
+
 namespace arplan::sim {
 
 namespace {
@@ -31,6 +33,13 @@ bool within_room(const Room& room, const Rect& r) {
     }
   }
   return true;
+}
+
+// Whether a disc of `radius` at `p` overlaps the rectangle.
+bool overlaps(const Rect& r, Vec2 p, double radius) {
+  const Vec2 l = to_local(r.pose, p);
+  return std::hypot(std::max(0.0, std::abs(l.x) - r.hx), std::max(0.0, std::abs(l.y) - r.hy)) <
+         radius;
 }
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
@@ -157,6 +166,24 @@ std::vector<WorldFault> validate(const WorldSpec& w) {
   const Pose2& r = w.robot_start;
   if (!finite(r) || r.x < room.min.x || r.x > room.max.x || r.y < room.min.y || r.y > room.max.y) {
     fault("robot", "the robot's start pose is not on the room's floor");
+  } else {
+    // The base is a solid disc that cannot start inside a wall, a table or an obstacle.
+    const double radius = RobotSpec{}.base_radius;
+    const Vec2 p{r.x, r.y};
+    std::string blocker;
+    if (p.x - radius < room.min.x || p.x + radius > room.max.x || p.y - radius < room.min.y ||
+        p.y + radius > room.max.y) {
+      blocker = "a wall";
+    }
+    for (const Table& t : w.tables)
+      if (blocker.empty() && overlaps({t.pose, t.length / 2, t.width / 2}, p, radius))
+        blocker = "table '" + t.name + "'";
+    for (const Obstacle& o : w.obstacles)
+      if (blocker.empty() && overlaps({o.pose, o.size.x / 2, o.size.y / 2}, p, radius))
+        blocker = "obstacle '" + o.name + "'";
+    if (!blocker.empty())
+      fault("robot", "the robot's base at its start pose (" + std::to_string(r.x) + ", " +
+                         std::to_string(r.y) + ") would stand inside " + blocker);
   }
   return faults;
 }

@@ -48,6 +48,17 @@ TEST(WorldFile, ACupOffItsTableIsAnErrorAtTheCupsLine) {
   EXPECT_NE(e.find("off its support"), std::string::npos) << e;
 }
 
+TEST(WorldFile, ARobotStartingInsideATableOrAWallIsAnErrorAtTheRobotsLine) {
+  const std::string table = std::string(kRoom) + "  (table t :pose (0 0 0) :size (1 1 0.75))\n";
+  std::string e = error_of(table + "  (robot :pose (0.6 0 0)))");
+  EXPECT_EQ(e.rfind("test.rpl:3:3: ", 0), 0u) << e;
+  EXPECT_NE(e.find("inside table 't'"), std::string::npos) << e;
+  e = error_of(table + "  (robot :pose (1.9 -1.5 0)))");
+  EXPECT_EQ(e.rfind("test.rpl:3:3: ", 0), 0u) << e;
+  EXPECT_NE(e.find("inside a wall"), std::string::npos) << e;
+  EXPECT_EQ(error_of(table + "  (robot :pose (0.8 0 0)))"), "");  // 0.5 + 0.26 < 0.8: clear
+}
+
 TEST(WorldFile, ACupOnSomethingThatIsNoTableIsAnError) {
   const std::string e = error_of(std::string(kRoom) + "  (cup c :on nowhere :at (0 0)))");
   EXPECT_EQ(e.rfind("test.rpl:2:3: ", 0), 0u) << e;
