@@ -3,6 +3,7 @@
 // survives the index and key checks, so deterministic code leaves nothing to backtrack into.
 #include "reasoning/prolog/machine.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace arplan::prolog {
@@ -55,6 +56,9 @@ void Machine::trace(Marker& m) const {
 void Machine::start(Ctx& cx, Value query, Value bindings) {
   cx_ = &cx;
   h.cx = &cx;
+  // The store lives outside the Lisp heap; under a heap cap it is held to the cap itself.
+  if (size_t cap = cx.rt.limits.heap_cap)
+    h.cell_limit = static_cast<uint32_t>(std::min<size_t>(h.cell_limit, cap / sizeof(Cell)));
   VarNames preset;
   for (Value l = bindings; l.is_cons(); l = l.as<Cons>()->cdr) {
     Value b = l.as<Cons>()->car;
@@ -226,6 +230,8 @@ void Machine::cut_to(uint32_t height) {
 bool Machine::backtrack() {
   for (;;) {
     if (choices_.empty()) return false;
+    // A retry loop may never make a call ((between 1 inf ?x) then an inline (fail)).
+    if (--poll_countdown_ == 0) poll();
     Choice& c = choices_.back();
     h.undo_to(c.trail);
     h.reset_top(c.heap);
@@ -314,9 +320,8 @@ void Machine::undefined(const Predicate* p) {
 }
 
 void Machine::poll() {
-  poll_countdown_ = 1 << 16;
-  if (cx_->rt.interrupt_requested.exchange(false, std::memory_order_relaxed))
-    signal_error(*cx_, cx_->rt.sym.interrupted, "interrupted");
+  poll_countdown_ = kPollInterval;
+  charge_step(*cx_, kPollInterval);  // signals step-budget-exhausted or interrupted
 }
 
 bool Machine::call(Predicate* p, int n) {

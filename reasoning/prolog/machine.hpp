@@ -154,7 +154,9 @@ class Machine {
   VarNames names_;
   uint32_t query_fb_ = 0;
   Cell args_[256];
-  uint32_t poll_countdown_ = 1 << 16;
+  // Calls and retries between polls, which charge them to the step budget and notice Ctrl-C.
+  static constexpr uint32_t kPollInterval = 1 << 16;
+  uint32_t poll_countdown_ = kPollInterval;
   bool started_ = false, exhausted_ = false, running_ = false, broken_ = false;
   friend class PredicateCall;
 };

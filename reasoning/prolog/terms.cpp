@@ -57,19 +57,21 @@ void TermStore::grow(uint32_t n) {
   uint64_t want = uint64_t{cap_} * 2;
   if (want < uint64_t{top_} + n) want = uint64_t{top_} + n;
   if (want > cell_limit) {
-    if (uint64_t{top_} + n > cell_limit) {
-      if (cx)
-        signal_error(*cx, cx->rt.sym.heap_exhausted,
-                     "Prolog term store exhausted: more than " + std::to_string(cell_limit) +
-                         " cells (a runaway recursion?)");
-      throw std::bad_alloc();
-    }
+    if (uint64_t{top_} + n > cell_limit) exhausted(uint64_t{top_} + n);
     want = cell_limit;
   }
   auto* p = static_cast<Cell*>(std::realloc(cells_, want * sizeof(Cell)));
   if (!p) throw std::bad_alloc();
   cells_ = p;
   cap_ = static_cast<uint32_t>(want);
+}
+
+void TermStore::exhausted(uint64_t cells) const {
+  if (cx)
+    signal_error(*cx, cx->rt.sym.heap_exhausted,
+                 "Prolog term store exhausted: " + std::to_string(cells) + " cells, more than " +
+                     std::to_string(cell_limit) + " (a runaway recursion?)");
+  throw std::bad_alloc();
 }
 
 bool TermStore::unify(Cell a, Cell b) {
@@ -262,6 +264,9 @@ void TermStore::trace(Marker& m) const {
 void TermCopies::add(const TermStore& from, Cell t) {
   vars_.clear();
   roots.push_back(copy(from, t));
+  // Copies outlive backtracking, so a findall over endless solutions grows them, not the
+  // store: they answer to the store's limit.
+  if (cells.size() > from.cell_limit) from.exhausted(cells.size());
 }
 
 Cell TermCopies::copy(const TermStore& from, Cell t) {

@@ -79,6 +79,8 @@ class TermStore {
   bool occurs_check = false;
   uint32_t cell_limit = 1u << 28;  // 2 GiB of cells; more is a runaway computation
   Ctx* cx = nullptr;               // for the error when the limit is hit
+  // Signals heap-exhausted: more than cell_limit cells, here or in copies made from here.
+  [[noreturn]] void exhausted(uint64_t cells) const;
 
   Cell deref(Cell c) const {
     while (is_ref(c)) {
