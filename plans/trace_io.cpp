@@ -118,6 +118,19 @@ void write_object(std::string& out, const Fields& fields, Where where) {
 
 // --- reading
 
+// A JSON value as an error message quotes it: in full when short, cut short when long. A
+// container holding containers is named, not printed: dump() recurses, and a file may nest
+// arrays deeper than the C stack.
+std::string quote(const nlohmann::json& j) {
+  if (j.is_structured()) {
+    for (const auto& x : j)
+      if (x.is_structured()) return std::string("a nested JSON ") + j.type_name();
+  }
+  std::string s = j.dump();
+  constexpr size_t kLongest = 80;
+  return s.size() <= kLongest ? s : s.substr(0, kLongest - 3) + "...";
+}
+
 class LineReader {
  public:
   LineReader(const std::string& file, size_t line) : file_(file), line_(line) {}
@@ -137,6 +150,11 @@ class LineReader {
       throw TraceFileError(
           file_ + ":" + std::to_string(line_) + ":" + std::to_string(e.byte) +
           ": not JSON: " + (why == std::string::npos ? what : what.substr(why + 2)));
+    } catch (const nlohmann::json::out_of_range& e) {
+      // A number beyond a double: "[json.exception.out_of_range.406] number overflow ...".
+      std::string what = e.what();
+      size_t why = what.find("] ");
+      fail(why == std::string::npos ? what : what.substr(why + 2));
     }
     if (!j.is_object()) fail("expected a JSON object, got " + std::string(j.type_name()));
     return j;
@@ -152,7 +170,7 @@ class LineReader {
         return j.get<int64_t>();
       case nlohmann::json::value_t::number_unsigned:
         if (j.get<uint64_t>() > static_cast<uint64_t>(INT64_MAX))
-          fail("\"" + key + "\" is an integer too large for a trace: " + j.dump());
+          fail("\"" + key + "\" is an integer too large for a trace: " + quote(j));
         return j.get<int64_t>();
       case nlohmann::json::value_t::number_float:
         return j.get<double>();
@@ -161,7 +179,7 @@ class LineReader {
       case nlohmann::json::value_t::array: {
         std::vector<double> numbers;
         for (const auto& x : j) {
-          if (!x.is_number()) fail("\"" + key + "\" must be an array of numbers, got " + j.dump());
+          if (!x.is_number()) fail("\"" + key + "\" must be an array of numbers, got " + quote(j));
           numbers.push_back(x.get<double>());
         }
         return numbers;
@@ -249,7 +267,7 @@ void check_schema(const LineReader& line, const TraceEvent& event, const nlohman
     auto it = event.fields.find(std::string(rule.key));
     if (it == event.fields.end() || (type_of(it->second) & rule.types)) continue;
     line.fail("\"" + std::string(rule.key) + "\" of a " + event.kind + " event must be " +
-              describe_types(rule.types) + ", got " + j[std::string(rule.key)].dump());
+              describe_types(rule.types) + ", got " + quote(j[std::string(rule.key)]));
   }
 }
 
@@ -259,7 +277,7 @@ std::map<std::string, TraceValue> read_header(const LineReader& line, std::strin
   if (version == j.end())
     line.fail("not an ARPlan trace: the first line has no \"arplan-trace\" key");
   if (!version->is_number_integer() || version->get<int64_t>() != kSchemaVersion)
-    line.fail("unsupported trace schema version " + version->dump() + " (this build reads " +
+    line.fail("unsupported trace schema version " + quote(*version) + " (this build reads " +
               std::to_string(kSchemaVersion) + ")");
   std::map<std::string, TraceValue> header;
   for (const auto& [key, value] : j.items())
@@ -272,11 +290,11 @@ TraceEvent read_event(const LineReader& line, std::string_view text) {
   TraceEvent event;
   auto kind = j.find("ev");
   if (kind == j.end()) line.fail("the event has no \"ev\" key (its kind)");
-  if (!kind->is_string()) line.fail("\"ev\" must be a string, got " + kind->dump());
+  if (!kind->is_string()) line.fail("\"ev\" must be a string, got " + quote(*kind));
   event.kind = kind->get<std::string>();
   auto time = j.find("t");
   if (time == j.end()) line.fail("the " + event.kind + " event has no \"t\" key (its time)");
-  if (!time->is_number()) line.fail("\"t\" must be a number, got " + time->dump());
+  if (!time->is_number()) line.fail("\"t\" must be a number, got " + quote(*time));
   event.time = time->get<double>();
   for (const auto& [key, value] : j.items())
     if (key != "ev" && key != "t") event.fields.emplace(key, line.field_value(key, value));

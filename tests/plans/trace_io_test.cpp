@@ -175,6 +175,26 @@ TEST(TraceJsonl, LoadErrorsNameFileLineAndWhat) {
             "run.jsonl:4: the event has no \"ev\" key (its kind)");
 }
 
+// Found by fuzz/trace_fuzzer (fuzz/regressions/trace/number-overflow).
+TEST(TraceJsonl, ANumberBeyondADoubleIsALoadErrorAtItsLine) {
+  EXPECT_EQ(load_error("{\"arplan-trace\": 1}\n{\"ev\": \"goal\", \"t\": 1e400}\n"),
+            "run.jsonl:2: number overflow parsing '1e400'");
+}
+
+// Found by fuzz/trace_fuzzer (fuzz/regressions/trace/deeply-nested-array).
+TEST(TraceJsonl, ErrorsNameDeeplyNestedValuesWithoutPrintingThem) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  EXPECT_EQ(
+      load_error("{\"arplan-trace\": 1}\n{\"ev\": \"world\", \"t\": 0, \"pose\": " + deep + "}\n"),
+      "run.jsonl:2: \"pose\" must be an array of numbers, got a nested JSON array");
+  EXPECT_EQ(load_error("{\"arplan-trace\": 1}\n{\"ev\": " + deep + ", \"t\": 0}\n"),
+            "run.jsonl:2: \"ev\" must be a string, got a nested JSON array");
+  // Long flat values are cut short.
+  const std::string line = load_error("{\"arplan-trace\": 1}\n{\"ev\": \"goal\", \"t\": \"" +
+                                      std::string(500, 'x') + "\"}\n");
+  EXPECT_EQ(line, "run.jsonl:2: \"t\" must be a number, got \"" + std::string(76, 'x') + "...");
+}
+
 TEST_F(TraceFiles, SaveThenLoadRoundTrips) {
   std::string path = (dir / "run.jsonl").string();
   save_trace_file(small_trace(), path);
