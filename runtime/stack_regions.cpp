@@ -3,7 +3,10 @@
 #include <sys/mman.h>
 #include <unistd.h>
 
+#include <cstring>
+#include <memory>
 #include <new>
+#include <vector>
 
 #if defined(ARPLAN_ASAN)
 #include <sanitizer/asan_interface.h>
@@ -30,17 +33,43 @@ void* StackRegions::take(size_t bytes, bool guard) {
 }
 
 void StackRegions::give(void* base, size_t bytes, bool guard) {
+  unpoison_used(base, bytes, guard);
   if (spare_.size() >= kMaxSpare) {
     munmap(base, bytes);
     return;
   }
-#if defined(ARPLAN_ASAN)
-  // Frames of the context that ended may still be poisoned; the next user starts clean.
-  const size_t page = static_cast<size_t>(sysconf(_SC_PAGESIZE));
-  char* usable = static_cast<char*>(base) + (guard ? page : 0);
-  __asan_unpoison_memory_region(usable, bytes - (guard ? page : 0));
-#endif
   spare_.push_back({base, bytes, guard});
 }
+
+#if defined(ARPLAN_ASAN)
+// Frames of the context that ended may still be poisoned; the next user of the addresses (this
+// region again, or a mapping made after it is unmapped) must start clean. Only pages the
+// context touched can hold poison, so only the shadow of resident pages is cleared: clearing
+// all of a 4 GiB main stack wrote 512 MiB of shadow per runtime.
+void StackRegions::unpoison_used(void* base, size_t bytes, bool guard) {
+  const size_t page = static_cast<size_t>(sysconf(_SC_PAGESIZE));
+  char* usable = static_cast<char*>(base) + (guard ? page : 0);
+  const size_t pages = (bytes - (guard ? page : 0)) / page;
+  // Filled by mincore: 1 for a resident page, 0 for one never touched (the other bits are
+  // reserved and zero). memchr scans the 1 MiB of a 4 GiB stack without coverage callbacks.
+  std::unique_ptr<unsigned char[]> resident(new unsigned char[pages]);
+  if (mincore(usable, pages * page, resident.get()) != 0) {
+    __asan_unpoison_memory_region(usable, pages * page);
+    return;
+  }
+  const unsigned char* begin = resident.get();
+  const unsigned char* end = begin + pages;
+  for (const unsigned char* p = begin; p < end;) {
+    const auto* run = static_cast<const unsigned char*>(std::memchr(p, 1, end - p));
+    if (!run) break;
+    const auto* after = static_cast<const unsigned char*>(std::memchr(run, 0, end - run));
+    if (!after) after = end;
+    __asan_unpoison_memory_region(usable + (run - begin) * page, (after - run) * page);
+    p = after;
+  }
+}
+#else
+void StackRegions::unpoison_used(void*, size_t, bool) {}
+#endif
 
 }  // namespace arplan

@@ -28,6 +28,8 @@ class StackRegions {
     size_t bytes;
     bool guard;
   };
+  // Under ASan, clears the shadow of the pages a context used.
+  static void unpoison_used(void* base, size_t bytes, bool guard);
   static constexpr size_t kMaxSpare = 16;
   std::vector<Region> spare_;
 };

@@ -3,7 +3,9 @@
 #include "runtime/fiber.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -132,6 +134,26 @@ TEST_F(FiberTest, TenThousandFibersAreCheap) {
     for (auto& f : fibers) f->resume();
   });
   EXPECT_EQ(eval_to_string("*count*"), "10000");
+}
+
+// Resident memory now, in KiB.
+long resident_kb() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * (sysconf(_SC_PAGESIZE) / 1024);
+}
+
+// Under ASan, handing the 4 GiB main stack back once cleared its whole shadow, 512 MiB of
+// memory and over a second per runtime (found as the fuzzers' 1.5 s per input).
+TEST(FiberStacks, AnEndedRuntimeClearsOnlyTheStackItUsed) {
+  { Interpreter warm_up; }
+  const long before = resident_kb();
+  for (int i = 0; i < 3; ++i) {
+    Interpreter lisp;
+    lisp.eval("(defun f (n) (if (= n 0) 0 (+ 1 (f (- n 1))))) (f 1000)");
+  }
+  EXPECT_LT(resident_kb() - before, 64 * 1024) << before << " KiB before";
 }
 
 }  // namespace
