@@ -1,23 +1,30 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (clang, ASan+UBSan) and runs each in turn.
-#   fuzz/run.sh [SECONDS]   fuzz each harness for SECONDS (default 600)
-#   fuzz/run.sh --replay    run every input in fuzz/regressions/ once, through its harness
+#   fuzz/run.sh [SECONDS [HARNESS...]]   fuzz each harness (all by default) for SECONDS (600)
+#   fuzz/run.sh --replay                 run every input in fuzz/regressions/ once
 # New corpus entries go to a scratch copy (BUILD/corpus-NAME), so the committed seeds stay
 # small; crashes go to BUILD/artifacts/. BUILD is build-fuzz, or $ARPLAN_FUZZ_BUILD.
 set -euo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${ARPLAN_FUZZ_BUILD:-$root/build-fuzz}"
-harnesses=(reader eval)
+all=(reader eval prolog trace world)
 
-if [[ ! -f "$build/build.ninja" ]]; then
-  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DARPLAN_FUZZ=ON -DARPLAN_BUILD_SIM=OFF
+# What each harness's inputs look like: the dictionary, and the longest input worth trying
+# (a golden trace is up to 17 kB; Lisp, Prolog and world files stay small).
+declare -A dict=([reader]=lisp [eval]=lisp [prolog]=prolog [trace]=trace [world]=world)
+declare -A max_len=([reader]=4096 [eval]=4096 [prolog]=4096 [trace]=20000 [world]=4096)
+
+# The world harness needs the simulator layer, which fuzz builds configured before it had
+# left out: such a build is configured again with it.
+if [[ ! -f "$build/build.ninja" ]] || grep -q '^ARPLAN_BUILD_SIM:BOOL=OFF' "$build/CMakeCache.txt"; then
+  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DARPLAN_FUZZ=ON -DARPLAN_BUILD_SIM=ON
 fi
-cmake --build "$build" -j2 --target reader_fuzzer eval_fuzzer
+cmake --build "$build" -j2 --target "${all[@]/%/_fuzzer}"
 
 if [[ "${1:-}" == "--replay" ]]; then
   status=0
-  for h in "${harnesses[@]}"; do
+  for h in "${all[@]}"; do
     dir="$root/fuzz/regressions/$h"
     [[ -d "$dir" ]] || continue
     for input in "$dir"/*; do
@@ -35,9 +42,13 @@ if [[ "${1:-}" == "--replay" ]]; then
 fi
 
 seconds="${1:-600}"
+shift || true
+harnesses=("$@")
+[[ ${#harnesses[@]} -gt 0 ]] || harnesses=("${all[@]}")
 mkdir -p "$build/artifacts"
 status=0
 for h in "${harnesses[@]}"; do
+  [[ -n "${dict[$h]:-}" ]] || { echo "fuzz/run.sh: no harness '$h' (have: ${all[*]})" >&2; exit 2; }
   scratch="$build/corpus-$h"
   mkdir -p "$scratch"
   log="$build/fuzz-$h.log"
@@ -49,8 +60,9 @@ for h in "${harnesses[@]}"; do
   before=$(ls "$build/artifacts" | wc -l)
   # The scratch corpus comes first: libFuzzer writes new inputs only into the first directory.
   if ! "$build/bin/${h}_fuzzer" -max_total_time="$seconds" -rss_limit_mb=2048 -timeout=10 \
-      -max_len=4096 -print_final_stats=1 -dict="$root/fuzz/lisp.dict" "${extra[@]}" \
-      -artifact_prefix="$build/artifacts/$h-" "$scratch" "$root/fuzz/corpus/$h" >"$log" 2>&1; then
+      -max_len="${max_len[$h]}" -print_final_stats=1 -dict="$root/fuzz/${dict[$h]}.dict" \
+      "${extra[@]}" -artifact_prefix="$build/artifacts/$h-" "$scratch" "$root/fuzz/corpus/$h" \
+      >"$log" 2>&1; then
     status=1
     echo "   stopped on a failure: $(grep -m1 -E 'ERROR|runtime error' "$log" || true)"
   fi

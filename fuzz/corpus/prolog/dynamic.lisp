@@ -1,0 +1,7 @@
+(and (assert (counter 0)) (counter ?x))
+(and (assertz (item a)) (assertz (item b)) (asserta (item z)) (findall ?i (item ?i) ?l))
+(and (retract (item a)) (findall ?i (item ?i) ?l))
+(and (assert (<- (twice ?x ?y) (is ?y (* 2 ?x)))) (twice 21 ?y))
+(and (item ?x) (assert (item ?x)) (fail))
+(retractall (item ?_))
+(item ?x)
