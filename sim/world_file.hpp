@@ -8,6 +8,8 @@
 //     (obstacle chair-1 :kind chair :pose (1.4 -0.6 0) :size (0.45 0.45 0.9))
 //     (cup-positions fig-4 :on table-1 (-0.45 0.1) (-0.15 0.1) ...)
 //     (robot :pose (-1.5 -1.6 0)))
+//
+// The room's sides are 1 m to 50 m (kMaxRoomSide); every object must fit inside it.
 #pragma once
 
 #include <stdexcept>

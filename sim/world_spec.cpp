@@ -86,6 +86,11 @@ std::vector<WorldFault> validate(const WorldSpec& w) {
     fault("", "the room must be a finite floor at least 1 m across");
     return faults;
   }
+  if (room.max.x - room.min.x > kMaxRoomSide || room.max.y - room.min.y > kMaxRoomSide) {
+    fault("", "the room must be at most " + std::to_string(static_cast<int>(kMaxRoomSide)) +
+                  " m on a side (the navigation grid maps its floor in 5 cm cells)");
+    return faults;
+  }
   if (!positive(room.wall_thickness) || !positive(room.wall_height)) {
     fault("", "walls need a positive thickness and height");
   }

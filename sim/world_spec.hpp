@@ -12,6 +12,9 @@
 namespace arplan::sim {
 
 // The floor is the rectangle [min, max]; walls of the given thickness stand just outside it.
+// Its sides are at least 1 m and at most kMaxRoomSide: the navigation grid maps the floor in
+// 5 cm cells, so a 50 m room is 1,000 x 1,000 of them (about a second to build).
+constexpr double kMaxRoomSide = 50.0;
 struct Room {
   Vec2 min{-3, -3}, max{3, 3};
   double wall_thickness = 0.1;

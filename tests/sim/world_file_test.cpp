@@ -91,6 +91,17 @@ TEST(WorldFile, StructuralFaultsNameWhatWasExpected) {
             std::string::npos);
 }
 
+// Found with fuzz/world_fuzzer (fuzz/regressions/world/room-too-large-for-the-grid): a room
+// 2e300 m across validated, and the navigation grid's cell count overflowed an int.
+TEST(WorldFile, ARoomTooLargeToMapIsAnErrorAtTheWorld) {
+  EXPECT_EQ(error_of("(world w\n (room :min (-1e300 -2) :max (1e300 2)))"),
+            "test.rpl:1:1: the room must be at most 50 m on a side (the navigation grid maps "
+            "its floor in 5 cm cells)");
+  EXPECT_NE(error_of("(world w (room :min (0 0) :max (2 50.5)))").find("at most 50 m"),
+            std::string::npos);
+  EXPECT_EQ(error_of("(world w (room :min (-25 -25) :max (25 25)))"), "");
+}
+
 TEST(WorldFile, AMissingFileIsAnErrorNamingIt) {
   try {
     load_world_file("/nonexistent/world.rpl");
