@@ -175,13 +175,13 @@ TEST(TraceJsonl, LoadErrorsNameFileLineAndWhat) {
             "run.jsonl:4: the event has no \"ev\" key (its kind)");
 }
 
-// Found by fuzz/trace_fuzzer (fuzz/regressions/trace/number-overflow).
+// Found writing fuzz/trace_fuzzer; its input is fuzz/regressions/trace/number-overflow.
 TEST(TraceJsonl, ANumberBeyondADoubleIsALoadErrorAtItsLine) {
   EXPECT_EQ(load_error("{\"arplan-trace\": 1}\n{\"ev\": \"goal\", \"t\": 1e400}\n"),
             "run.jsonl:2: number overflow parsing '1e400'");
 }
 
-// Found by fuzz/trace_fuzzer (fuzz/regressions/trace/deeply-nested-array).
+// Found writing fuzz/trace_fuzzer; its input is fuzz/regressions/trace/deeply-nested-array.
 TEST(TraceJsonl, ErrorsNameDeeplyNestedValuesWithoutPrintingThem) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   EXPECT_EQ(

@@ -32,6 +32,7 @@ std::unique_ptr<Interpreter> prolog_with(uint64_t steps, size_t heap) {
   return lisp;
 }
 
+// Found writing fuzz/prolog_fuzzer: its seed hung (fuzz/regressions/prolog/step-budget-retry-loop).
 TEST(PrologLimits, TheStepBudgetEndsABacktrackingLoopThatNeverCallsAPredicate) {
   auto lisp = prolog_with(300'000, 0);
   // between retries from its choicepoint and (fail) is compiled inline: no call in the loop.

@@ -91,7 +91,7 @@ TEST(WorldFile, StructuralFaultsNameWhatWasExpected) {
             std::string::npos);
 }
 
-// Found with fuzz/world_fuzzer (fuzz/regressions/world/room-too-large-for-the-grid): a room
+// Found writing fuzz/world_fuzzer (fuzz/regressions/world/room-too-large-for-the-grid): a room
 // 2e300 m across validated, and the navigation grid's cell count overflowed an int.
 TEST(WorldFile, ARoomTooLargeToMapIsAnErrorAtTheWorld) {
   EXPECT_EQ(error_of("(world w\n (room :min (-1e300 -2) :max (1e300 2)))"),
