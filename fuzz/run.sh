@@ -16,9 +16,11 @@ declare -A dict=([reader]=lisp [eval]=lisp [prolog]=prolog [trace]=trace [world]
 declare -A max_len=([reader]=4096 [eval]=4096 [prolog]=4096 [trace]=20000 [world]=4096)
 
 # The world harness needs the simulator layer, which fuzz builds configured before it had
-# left out: such a build is configured again with it.
+# left out: such a build is configured again with it. -O1 with line tables only compiles
+# faster than -O2 -g, and stack traces still name file:line.
 if [[ ! -f "$build/build.ninja" ]] || grep -q '^ARPLAN_BUILD_SIM:BOOL=OFF' "$build/CMakeCache.txt"; then
-  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DARPLAN_FUZZ=ON -DARPLAN_BUILD_SIM=ON
+  CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DARPLAN_FUZZ=ON -DARPLAN_BUILD_SIM=ON \
+    "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only -DNDEBUG"
 fi
 cmake --build "$build" -j2 --target "${all[@]/%/_fuzzer}"
 
