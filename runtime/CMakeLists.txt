@@ -9,14 +9,14 @@ add_library(arplan_runtime STATIC
   eval.cpp
   fiber.cpp
   heap.cpp
+  libraries.cpp
   printer.cpp
   reader.cpp
   runtime.cpp
   stack_regions.cpp
 )
-target_include_directories(arplan_runtime PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(arplan_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+# Hosts compile the headers too, so they get C++20 with the target.
+target_compile_features(arplan_runtime PUBLIC cxx_std_20)
 target_link_libraries(arplan_runtime PUBLIC Boost::context)
 
-# Layer 1, the embedding API (runtime/interpreter.hpp): the runtime with its library installed.
-add_library(arplan_interpreter STATIC interpreter.cpp)
-target_link_libraries(arplan_interpreter PUBLIC arplan_stdlib arplan_runtime)

@@ -91,7 +91,13 @@ class Analyzer {
   Node* analyze_defmacro(Value form);
   Node* analyze_function(Value form);
   Node* maybe_primitive(Symbol* s, Value args);
+  // A global symbol macro's expansion: define-symbol-macro keeps it, in a one-element list,
+  // under %symbol-macro on the symbol's plist.
+  static bool symbol_macro(Symbol* s, Value* expansion);
 
+  Value expand(Value expander, Value form);  // runs a macro's expander on form
+  // The global `name` means where it appears (LispLibraries::resolve).
+  Symbol* global(Symbol* name, bool macro = false) const;
   void parse_lambda_list(Value list, LambdaList& out, bool destructuring);
   void parse_param(Value spec, Param& out, bool destructuring, bool optional_like, bool is_key);
   BindTarget new_binding(Value symbol);  // a variable added to the current scope

@@ -1,9 +1,15 @@
 // The evaluator's own natives: calling (funcall, apply), evaluation (eval, macroexpand),
 // definitions (%defmacro, %defun, %defparameter), multiple values, conditions, catch/throw,
-// load, and the fiber yield primitive. Special-operator symbols are marked here too.
+// load and the natives the sandbox refuses, and the fiber yield primitive. Special-operator
+// symbols are marked here too.
+#include <algorithm>
+#include <string_view>
+#include <vector>
+
 #include "runtime/analyzer.hpp"
 #include "runtime/eval.hpp"
 #include "runtime/fiber.hpp"
+#include "runtime/libraries.hpp"
 #include "runtime/node_types.hpp"
 #include "runtime/printer.hpp"
 
@@ -65,18 +71,17 @@ Value native_macro_function(Ctx& cx, const Value* args, int) {
   return as_symbol(cx, args[0])->macro;
 }
 
+// The definitions go through LispLibraries, which decides between a deferred library and the
+// user when both define a name.
 Value native_defmacro(Ctx& cx, const Value* args, int) {
-  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
-  Symbol* s = as_symbol(cx, args[0]);
-  s->macro = args[1];
+  cx.rt.libraries().define_macro(cx, as_symbol(cx, args[0]), args[1]);
   return args[0];
 }
 
 Value native_defun(Ctx& cx, const Value* args, int) {
-  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
   Symbol* s = as_symbol(cx, args[0]);
   if (s->is_constant()) simple_error(cx, "defun: cannot redefine the constant " + s->name);
-  s->value = args[1];
+  cx.rt.libraries().define_function(cx, s, args[1]);
   return args[0];
 }
 
@@ -86,12 +91,15 @@ Value native_proclaim_special(Ctx& cx, const Value* args, int) {
 }
 
 Value native_defparameter(Ctx& cx, const Value* args, int) {
-  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
   Symbol* s = as_symbol(cx, args[0]);
   if (s->is_constant()) simple_error(cx, "cannot redefine the constant " + s->name);
   s->flags |= Symbol::kSpecial;
-  s->value = args[1];
+  cx.rt.libraries().define_variable(cx, s, args[1]);
   return args[0];
+}
+
+Value native_defvar_assigns_p(Ctx& cx, const Value* args, int) {
+  return t_or_nil(cx, cx.rt.libraries().defvar_assigns(cx, as_symbol(cx, args[0])));
 }
 
 Value native_defconstant(Ctx& cx, const Value* args, int) {
@@ -136,10 +144,16 @@ Value format_message(Ctx& cx, Value control, const Value* args, int nargs) {
   return cx.call(format, base, nargs + 2);
 }
 
+// Code names condition types by quoted symbols, which the analyser never sees as references to
+// a deferred library's definitions: an unknown type loads the pending libraries first.
+bool condition_type_known(Ctx& cx, Value type) {
+  return cx.rt.condition_type_p(type) || (cx.rt.load_deferred(cx) && cx.rt.condition_type_p(type));
+}
+
 // Initargs (:key value ...) into the condition's slot plist; :format-control and
 // :format-arguments make its message as for simple-error.
 Value make_condition_from(Ctx& cx, Value type, const Value* initargs, int n) {
-  if (!cx.rt.condition_type_p(type))
+  if (!condition_type_known(cx, type))
     type_error(cx, type, "a condition type (see define-condition)");
   StackMark mark(cx);
   Value& slots = cx.push(vector_to_list(cx.rt, initargs, static_cast<size_t>(n)));
@@ -219,7 +233,9 @@ Value native_warn(Ctx& cx, const Value* args, int nargs) {
 }
 
 Value native_define_condition_type(Ctx& cx, const Value* args, int) {
-  cx.rt.load_deferred(cx);  // a definition of the user's wins over a deferred library's
+  // Code names condition types by quoted symbols, which no library can keep apart from the
+  // user's: the deferred libraries load first, so that a type of the user's replaces theirs.
+  cx.rt.load_deferred(cx);
   Symbol* name = as_symbol(cx, args[0]);
   std::vector<Symbol*> parents;
   for (Value p = args[1]; p.is_cons(); p = cdr(p)) {
@@ -258,6 +274,19 @@ Value native_typep_condition(Ctx& cx, const Value* args, int) {
 
 Value native_load(Ctx& cx, const Value* args, int) {
   return load_file(cx, as_string(cx, args[0])->data);
+}
+
+// The sandbox tests ask the running program, not a list kept by hand, which natives it refuses.
+Value native_file_system_natives(Ctx& cx, const Value*, int) {
+  std::vector<std::string_view> names;
+  for (const auto& [name, s] : cx.rt.symbol_table())
+    if (s->value.is(Type::Native) && s->value.as<Native>()->access == NativeAccess::FileSystem)
+      names.push_back(name);
+  std::sort(names.begin(), names.end());
+  Value out = Value::nil();
+  for (auto n = names.rbegin(); n != names.rend(); ++n)
+    out = cx.rt.cons(Value::object(cx.rt.intern(*n)), out);
+  return out;
 }
 
 Value native_yield(Ctx& cx, const Value*, int) {
@@ -351,6 +380,8 @@ void install_evaluator(Runtime& rt) {
                    "Makes a symbol a special variable.");
   rt.define_native("%defparameter", native_defparameter, 2,
                    "Makes a symbol special and sets its global value.");
+  rt.define_native("%defvar-assigns-p", native_defvar_assigns_p, 1,
+                   "Whether defvar should set the symbol's value (see LispLibraries).");
   rt.define_native("%defconstant", native_defconstant, 2, "Defines a constant.");
   rt.define_native("values", native_values, Arity::at_least(0),
                    "(values a b ...) returns several values.");
@@ -377,7 +408,11 @@ void install_evaluator(Runtime& rt) {
   rt.define_native("conditionp", native_conditionp, 1, "(conditionp x) is true for conditions.");
   rt.define_native("%condition-typep", native_typep_condition, 2,
                    "Whether a condition is of a type (or an (or ...) of types).");
-  rt.define_native("load", native_load, 1, "(load \"file.rpl\") evaluates a file.");
+  rt.define_native("load", native_load, 1, "(load \"file.rpl\") evaluates a file.",
+                   NativeAccess::FileSystem);
+  rt.define_native("%file-system-natives", native_file_system_natives, 0,
+                   "The names of the natives that declare file-system access (and so are "
+                   "refused under the sandbox), sorted.");
   rt.define_native("yield", native_yield, 0,
                    "(yield) suspends the current task fiber; the scheduler resumes it later.");
   rt.define_native("%qq-list", native_qq_list, Arity::at_least(0), "Quasiquote's list.");

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "runtime/analyzer.hpp"
+#include "runtime/libraries.hpp"
 #include "runtime/node_types.hpp"
 #include "runtime/printer.hpp"
 #include "runtime/reader.hpp"
@@ -339,8 +340,9 @@ Value eval_form(Ctx& cx, Value form) {
   return r;
 }
 
-Value eval_source(Ctx& cx, std::string_view text, std::string_view file) {
-  Reader reader(cx, text, file);
+namespace {
+
+Value eval_all(Ctx& cx, Reader& reader) {
   Value result;
   Value* mark = cx.sp;
   cx.push(result);
@@ -359,9 +361,20 @@ Value eval_source(Ctx& cx, std::string_view text, std::string_view file) {
   return result;
 }
 
+}  // namespace
+
+Value eval_source(Ctx& cx, std::string_view text, std::string_view file) {
+  Reader reader(cx, text, file);
+  return eval_all(cx, reader);
+}
+
+Value eval_library_source(Ctx& cx, std::string_view text, std::string_view file) {
+  Reader reader(cx, text, cx.rt.libraries().library_file(file));
+  return eval_all(cx, reader);
+}
+
 Value load_file(Ctx& cx, const std::string& path) {
-  if (cx.rt.sandboxed)
-    signal_error(cx, cx.rt.sym.file_error, "load: file access is disabled in this interpreter");
+  if (cx.rt.sandboxed) refuse_file_access(cx, "load");  // a host's load_file on a sandbox
   std::ifstream in(path, std::ios::binary);
   if (!in) signal_error(cx, cx.rt.sym.file_error, "load: cannot open " + path);
   std::stringstream buffer;

@@ -1,6 +1,6 @@
 // The interpreter's state (Runtime) and one thread of Lisp execution on it (Ctx). This is the
 // native API that every layer's built-in functions are written against; hosts use the smaller
-// embedding API in runtime/interpreter.hpp.
+// embedding API in embedding/interpreter.hpp.
 //
 // Rooting rule: the collector runs only at safe points, which are function calls into Lisp.
 // A native that keeps a freshly allocated Value in a C++ local across cx.call(...) must first
@@ -39,6 +39,7 @@ struct DynamicBinding {
 };
 
 class Runtime;
+class LispLibraries;
 
 // Keeps one Value alive for as long as any copy of the handle exists; the root a host or an
 // in-flight C++ exception holds.
@@ -170,9 +171,13 @@ class Runtime {
   void define_global(std::string_view name, Value v);
   void define_special(std::string_view name, Value v);  // like defparameter
 
-  // --- natives: `define_native("car", fn, 1, "doc")`
-  Value define_native(std::string_view name, NativeFn fn, Arity arity, const char* doc);
-  Value make_native(Value name, NativeFn fn, Arity arity, const char* doc);
+  // --- natives: `define_native("car", fn, 1, "doc")`; one that touches the file system says
+  // so, `define_native("load", fn, 1, "doc", NativeAccess::FileSystem)`, and the sandbox
+  // refuses it before it runs.
+  Value define_native(std::string_view name, NativeFn fn, Arity arity, const char* doc,
+                      NativeAccess access = NativeAccess::HeapOnly);
+  Value make_native(Value name, NativeFn fn, Arity arity, const char* doc,
+                    NativeAccess access = NativeAccess::HeapOnly);
 
   // --- allocation (never collects)
   Value cons(Value car, Value cdr);
@@ -189,13 +194,16 @@ class Runtime {
   // heap-exhausted rather than trying.
   void reserve(Ctx& cx, size_t bytes);
 
-  // --- libraries loaded on first need
-  // `load` runs the first time code needs a global the runtime lacks (the analyser meets an
-  // unbound symbol, or a function is called through one) or defines a global that might clash
-  // with the library's, so programs that never need the library never pay for loading it.
-  void defer_library(std::function<void(Ctx&)> load) { deferred_.push_back(std::move(load)); }
+  // --- Lisp compiled into the program (runtime/libraries.hpp)
+  // A library loaded on first need: `load` runs the first time code needs a global the runtime
+  // lacks (the analyser meets an unbound symbol, or a function is called through one), so
+  // programs that never need the library never pay for loading it. `name` is how notes to the
+  // user name it ("the plan layer"). A user's definition of a name it defines wins, whether it
+  // comes before or after the library loads.
+  void defer_library(std::string name, std::function<void(Ctx&)> load);
   // Loads what is deferred; false when nothing was.
-  bool load_deferred(Ctx& cx) { return !deferred_.empty() && load_deferred_now(cx); }
+  bool load_deferred(Ctx& cx) { return deferred_pending_ && load_deferred_now(cx); }
+  LispLibraries& libraries() { return *libraries_; }
 
   // --- garbage collection
   Heap& heap() { return heap_; }
@@ -257,7 +265,8 @@ class Runtime {
   std::unordered_map<Symbol*, std::vector<Symbol*>> condition_parents_;
   Ctx* live_ = nullptr;
   std::unique_ptr<Ctx> main_;
-  std::vector<std::function<void(Ctx&)>> deferred_;
+  std::unique_ptr<LispLibraries> libraries_;
+  bool deferred_pending_ = false;
   bool load_deferred_now(Ctx& cx);
 };
 
@@ -268,6 +277,9 @@ void charge_step_slow(Ctx& cx);
 [[noreturn]] void signal_error_at(Ctx& cx, const SourcePos& pos, Symbol* condition_type,
                                   std::string message);
 [[noreturn]] void simple_error(Ctx& cx, std::string message);
+// The sandbox's one refusal: a file-error "WHO: file access is disabled in the sandbox".
+[[noreturn]] void refuse_file_access(Ctx& cx, std::string_view who,
+                                     const SourcePos* site = nullptr);
 
 inline Cons* as_cons(Ctx& cx, Value v) {
   if (!v.is_cons()) type_error(cx, v, "a cons");

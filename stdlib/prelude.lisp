@@ -32,7 +32,7 @@
 (defmacro defvar (name &optional (value nil value-p) doc)
   (%proclaim-special name)
   (if value-p
-      `(progn (if (boundp ',name) nil (%defparameter ',name ,value)) ',name)
+      `(progn (if (%defvar-assigns-p ',name) (%defparameter ',name ,value)) ',name)
       `(progn (%proclaim-special ',name) ',name)))
 
 (defmacro defparameter (name value &optional doc)
@@ -76,6 +76,13 @@
 (defmacro defsetf (accessor updater)
   ;; Short form: (setf (accessor args...) v) becomes (updater args... v), which returns v.
   `(define-setf-expander* ,accessor (&rest args) v (append (list ',updater) args (list v))))
+
+(defmacro define-symbol-macro (name expansion)
+  "Makes NAME, where no lexical variable of that name is in scope, stand for EXPANSION: reading
+it evaluates EXPANSION, and setq or setf of it sets EXPANSION as a place."
+  (unless (and (symbolp name) name (not (keywordp name)) (not (eq name t)))
+    (error "define-symbol-macro: ~s is not a symbol that can name a variable" name))
+  `(progn (%put ',name '%symbol-macro (list ',expansion)) ',name))
 
 (defun %expand-setf (place value)
   (cond ((symbolp place) `(setq ,place ,value))

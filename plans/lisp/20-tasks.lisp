@@ -48,46 +48,146 @@
                       (make-list (length ,items) :initial-element '(progn ,@body))
                       nil))))
 
-;; (:tag NAME FORMS...) runs FORMS as a task named (tagged NAME).
-(defun %tagged-task (name forms)
-  `(%run-children :seq '((tagged ,name)) (list (lambda () ,@forms)) '((progn ,@forms)) nil))
+(defmacro try-each-in-order ((var list) &body body)
+  "Runs BODY with VAR bound to each element of LIST in turn, each run a task, until one
+succeeds; its value is the form's. All failing, or LIST empty: a composite-failure."
+  (let ((items (gensym "items")))
+    `(let ((,items ,list))
+       (%run-children :try-in-order (%child-names 'try-each-in-order (length ,items))
+                      (mapcar (lambda (,var) (lambda () ,@body)) ,items)
+                      (make-list (length ,items) :initial-element '(progn ,@body))
+                      nil))))
 
-(defun %expand-tags (form)
-  (cond ((atom form) form)
-        ((eq (car form) 'quote) form)
-        ((and (eq (car form) :tag) (consp (cdr form)) (symbolp (cadr form)))
-         (%tagged-task (cadr form) (mapcar #'%expand-tags (cddr form))))
-        (t (let ((out nil) (p form))
-             (loop while (consp p) do (push (%expand-tags (car p)) out) (setq p (cdr p)))
-             (let ((l (nreverse out))) (if p (append l p) l))))))
+;; Inside with-tags, (:tag NAME FORMS...) becomes (%run-tag VAR 'NAME (lambda () FORMS...)
+;; 'CODE): it runs FORMS as a task named (tagged NAME), which the task object in VAR stands
+;; for. VAR is a variable of its own, not NAME: this Lisp is a Lisp-1, so binding NAME would
+;; hide a function of that name (a tag named perceive calling perceive). NAME refers to the
+;; task object where a task is expected instead: in (:order A B), (tag-task NAME), the first
+;; argument of suspend, wake-up, status, task-dead, task-object-path, with-task-suspended.
+(defparameter *task-argument-operators* '(suspend wake-up status task-dead task-object-path))
+
+(defun %tag-variable (name) (intern (format nil "%tag-~a" (symbol-name name))))
+
+(defun %tag-form-p (form)
+  (and (consp form) (eq (car form) :tag) (consp (cdr form)) (symbolp (cadr form))))
+
+(defun %tag-step-p (form)
+  (and (consp form) (eq (car form) '%run-tag)))
+
+(defun %run-tag (object name thunk code)
+  (%run-children :seq (list (list 'tagged name)) (list thunk) (list code) (list object)))
+
+(defmacro tag-task (name)
+  "Inside with-tags, the task object of the tag NAME."
+  (error "tag-task: ~s is not a tag of an enclosing with-tags" name))
+
+;; FORM with its tags run as tasks and the names in TAGS, where a task is expected, replaced
+;; by their objects' variables.
+(defun %expand-tags (form tags)
+  (flet ((ref (x) (if (and (symbolp x) (member x tags)) (%tag-variable x) x)))
+    (cond ((atom form) form)
+          ((eq (car form) 'quote) form)
+          ((%tag-form-p form)
+           (let ((forms (mapcar (lambda (f) (%expand-tags f tags)) (cddr form))))
+             `(%run-tag ,(%tag-variable (cadr form)) ',(cadr form) (lambda () ,@forms)
+                        '(progn ,@forms))))
+          ((and (eq (car form) 'tag-task) (consp (cdr form)) (member (cadr form) tags))
+           (%tag-variable (cadr form)))
+          (t (let ((p (cond ((and (member (car form) *task-argument-operators*) (consp (cdr form)))
+                             (list* (car form) (ref (cadr form)) (cddr form)))
+                            ((and (eq (car form) :order) (consp (cdr form)) (consp (cddr form))
+                                  (null (cdddr form)))
+                             (list :order (ref (cadr form)) (ref (caddr form))))
+                            ((and (eq (car form) 'with-task-suspended) (consp (cdr form))
+                                  (consp (cadr form)))
+                             (list* (car form) (cons (ref (car (cadr form))) (cdr (cadr form)))
+                                    (cddr form)))
+                            (t form)))
+                   (out nil))
+               (loop while (consp p) do (push (%expand-tags (car p) tags) out) (setq p (cdr p)))
+               (let ((l (nreverse out))) (if p (append l p) l)))))))
+
+;; The names of the tags in FORM, however deep, first appearance first.
+(defun %tag-names (form)
+  (let ((names nil))
+    (labels ((walk (f)
+               (cond ((atom f))
+                     ((eq (car f) 'quote))
+                     (t (when (and (%tag-form-p f) (not (member (cadr f) names)))
+                          (push (cadr f) names))
+                        (loop while (consp f) do (walk (car f)) (setq f (cdr f)))))))
+      (walk form))
+    (nreverse names)))
 
 (defmacro with-tags (&body body)
-  "Runs BODY; each (:tag NAME FORMS...) in it runs FORMS as a task named (tagged NAME)."
-  `(progn ,@(mapcar #'%expand-tags body)))
+  "Runs BODY; each (:tag NAME FORMS...) in it runs FORMS as a task named (tagged NAME). As in
+CRAM, each tag has a task object, made before its task is: NAME stands for it in (:order A B),
+(tag-task NAME) and as the task argument of suspend, wake-up, status, task-dead,
+task-object-path and with-task-suspended. A tag run again rebinds its object to the new task."
+  (let ((tags (%tag-names body)))
+    `(let ,(mapcar (lambda (name) `(,(%tag-variable name) (%make-task-object ',name))) tags)
+       ,@(mapcar (lambda (f) (%expand-tags f tags)) body))))
+
+;; (:order BEFORE AFTER): AFTER (a task object) starts only once BEFORE has ended, or, if BEFORE
+;; is a fluent, once it has been pulsed (as in CRAM).
+(defun %order (before after)
+  (unless (task-object-p after)
+    (error 'type-error :format-control "partial-order: (:order BEFORE AFTER) with AFTER ~s, which is not a task (a with-tags tag)"
+                       :format-arguments (list after)))
+  (%add-task-constraint after
+                        (cond ((task-object-p before) (task-dead before))
+                              ((fluent-p before) (fl-pulsed before))
+                              (t (error 'type-error
+                                        :format-control "partial-order: (:order BEFORE AFTER) with BEFORE ~s, which is neither a task (a with-tags tag) nor a fluent"
+                                        :format-arguments (list before))))))
 
 (defmacro partial-order ((&rest steps) &rest orderings)
-  "Runs STEPS as parallel tasks, except that for each (:order A B) the step tagged B starts
-only once the step tagged A has ended. Steps are tagged with (:tag NAME FORMS...)."
-  (let* ((tags (loop for s in steps for i from 0
-                     when (and (consp s) (eq (car s) :tag)) collect (cons (cadr s) i)))
-         (names (loop for s in steps for i from 0
-                      collect (if (and (consp s) (eq (car s) :tag))
-                                  (list 'tagged (cadr s))
-                                  (list 'partial-order i))))
-         (bodies (loop for s in steps
-                       collect (if (and (consp s) (eq (car s) :tag)) (cddr s) (list s))))
-         (orders (mapcar (lambda (o)
-                           (unless (and (consp o) (eq (car o) :order) (= (length o) 3))
-                             (error "partial-order: expected (:order TAG-A TAG-B), got ~s" o))
-                           (let ((a (assoc (cadr o) tags)) (b (assoc (caddr o) tags)))
-                             (unless (and a b)
-                               (error "partial-order: ~s names a tag no step has" o))
-                             (cons (cdr a) (cdr b))))
-                         orderings)))
-    `(%run-children :par ',names
-                    (list ,@(mapcar (lambda (b) `(lambda () ,@(mapcar #'%expand-tags b))) bodies))
-                    ',(mapcar (lambda (b) `(progn ,@b)) bodies)
-                    ',orders)))
+  "Runs STEPS as parallel tasks, except that for each (:order A B) the task B starts only once
+the task A has ended. A and B are task objects, as with-tags binds them to its tags; steps
+that are tags, (:tag NAME FORMS...), are tasks (tagged NAME), others (partial-order I). Used
+outside with-tags, partial-order binds its own steps' tags."
+  (dolist (o orderings)
+    (unless (and (consp o) (eq (car o) :order) (= (length o) 3))
+      (error "partial-order: expected (:order TAG-A TAG-B), got ~s" o)))
+  (if (some #'%tag-form-p steps)
+      ;; Not inside with-tags: its own tags are the ones an ordering may name.
+      (let ((tags (mapcar #'cadr (remove-if-not #'%tag-form-p steps))))
+        (dolist (o orderings)
+          (dolist (x (cdr o))
+            (when (and (symbolp x) (not (member x tags)))
+              (error "partial-order: ~s names a tag no step has" o))))
+        `(with-tags (partial-order ,steps ,@orderings)))
+      (let ((names (loop for s in steps for i from 0
+                         collect (if (%tag-step-p s) `(tagged ,(cadr (caddr s))) `(partial-order ,i))))
+            (thunks (mapcar (lambda (s) (if (%tag-step-p s) (cadddr s) `(lambda () ,s))) steps))
+            (codes (mapcar (lambda (s) (if (%tag-step-p s) (cadr (nth 4 s)) s)) steps))
+            (objects (mapcar (lambda (s) (if (%tag-step-p s) (cadr s) nil)) steps)))
+        `(progn
+           ,@(mapcar (lambda (o) `(%order ,(cadr o) ,(caddr o))) orderings)
+           (%run-children :par ',names (list ,@thunks) ',codes (list ,@objects))))))
+
+(defun task-dead (task)
+  "A fluent that is true once TASK has ended: succeeded, failed or evaporated."
+  (fl-funcall (lambda (s) (and (member s '(:succeeded :failed :evaporated)) t)) (status task)))
+
+(defun suspend (task &key reason)
+  "CRAM's suspend: TASK and its subtree become :suspended at their next suspension point (a
+wait, their start, their end) and stay so until (wake-up TASK); their timers run on, and
+evaporation still ends them. REASON, a string, enters the trace."
+  (%suspend task reason))
+
+(defmacro with-task-suspended ((task &key reason) &body body)
+  "Suspends TASK, waits until it is suspended (or has ended), runs BODY, and wakes TASK up
+however BODY ends."
+  (let ((tk (gensym "task")))
+    `(let ((,tk ,task))
+       (unwind-protect
+            (progn
+              (suspend ,tk :reason ,reason)
+              (wait-for (fl-funcall (lambda (s) (and (member s '(:suspended :succeeded :failed :evaporated)) t))
+                                    (status ,tk)))
+              ,@body)
+         (wake-up ,tk)))))
 
 (defvar *run-start-hooks* nil
   "Functions called with no arguments before each top-level plan runs, in the order they were
