@@ -11,8 +11,8 @@
 #include <streambuf>
 #include <string_view>
 
+#include "embedding/interpreter.hpp"
 #include "reasoning/prolog/prolog.hpp"
-#include "runtime/interpreter.hpp"
 
 namespace {
 

@@ -9,11 +9,11 @@
 #include <streambuf>
 #include <string_view>
 
+#include "embedding/interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "plans/trace_io.hpp"
 #include "reasoning/prolog/prolog.hpp"
-#include "runtime/interpreter.hpp"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
+#include "embedding/interpreter.hpp"
 #include "reasoning/prolog/prolog.hpp"
-#include "runtime/interpreter.hpp"
 
 namespace arplan {
 namespace {
