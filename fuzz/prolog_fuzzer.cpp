@@ -7,34 +7,12 @@
 // finding.
 #include <cstddef>
 #include <cstdint>
-#include <ostream>
-#include <streambuf>
 #include <string_view>
 
-#include "embedding/interpreter.hpp"
+#include "fuzz/sandboxed_interpreter.hpp"
 #include "reasoning/prolog/prolog.hpp"
 
 namespace {
-
-class DiscardBuffer : public std::streambuf {
- protected:
-  int_type overflow(int_type ch) override { return traits_type::not_eof(ch); }
-  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
-};
-
-DiscardBuffer discard_buffer;
-std::ostream discard(&discard_buffer);
-
-arplan::Interpreter::Options fuzz_options() {
-  arplan::Interpreter::Options o;
-  o.limits.step_budget = 200'000;
-  o.limits.heap_cap = size_t{64} << 20;
-  o.limits.max_depth = 10'000;
-  o.sandboxed = true;
-  o.output = &discard;
-  o.errors = &discard;
-  return o;
-}
 
 // Reads the forms one at a time, so a syntax error late in the input still lets the earlier
 // forms run. An error in one form is printed (which exercises the messages) and the next form
@@ -63,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string_view text(reinterpret_cast<const char*>(data), size);
   // A fresh interpreter per input: fact groups and asserted clauses would otherwise carry
   // over, and a crash would not replay alone.
-  arplan::Interpreter lisp(fuzz_options());
+  arplan::Interpreter lisp(arplan::fuzz::sandboxed_options());
   arplan::install_prolog(lisp.runtime());
   try {
     arplan::Handle driver = lisp.eval(kDriver, "<prolog-fuzzer>");

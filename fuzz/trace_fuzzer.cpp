@@ -5,37 +5,15 @@
 // expected outcome; only a crash, a leak, undefined behaviour or a hang is a finding.
 #include <cstddef>
 #include <cstdint>
-#include <ostream>
-#include <streambuf>
 #include <string_view>
 
-#include "embedding/interpreter.hpp"
+#include "fuzz/sandboxed_interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "plans/trace_io.hpp"
 #include "reasoning/prolog/prolog.hpp"
 
 namespace {
-
-class DiscardBuffer : public std::streambuf {
- protected:
-  int_type overflow(int_type ch) override { return traits_type::not_eof(ch); }
-  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
-};
-
-DiscardBuffer discard_buffer;
-std::ostream discard(&discard_buffer);
-
-arplan::Interpreter::Options fuzz_options() {
-  arplan::Interpreter::Options o;
-  o.limits.step_budget = 200'000;
-  o.limits.heap_cap = size_t{64} << 20;
-  o.limits.max_depth = 10'000;
-  o.sandboxed = true;
-  o.output = &discard;
-  o.errors = &discard;
-  return o;
-}
 
 // One query per trace predicate, with arguments left open (which enumerates) and bound
 // (which takes the indexed paths), and every form of holds and occurs. Each query's errors
@@ -94,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // non-finite float, which JSON text cannot spell, so loading never makes one).
   (void)arplan::plans::trace_to_jsonl(trace);
   // A fresh interpreter per input, as `rpl trace` makes one per run.
-  arplan::Interpreter lisp(fuzz_options());
+  arplan::Interpreter lisp(arplan::fuzz::sandboxed_options());
   arplan::install_prolog(lisp.runtime());
   arplan::install_plans(lisp.runtime());
   arplan::plans::PlanRuntime::of(lisp.runtime()).use_loaded_trace(std::move(trace));
