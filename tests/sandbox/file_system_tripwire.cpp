@@ -32,7 +32,9 @@ Fn next(const char* name) {
 }
 
 // open's third argument is there only when the flags create a file.
-bool takes_mode(int flags) { return (flags & (O_CREAT | O_TMPFILE)) != 0; }
+mode_t mode_of(int flags, va_list ap) {
+  return (flags & (O_CREAT | O_TMPFILE)) != 0 ? static_cast<mode_t>(va_arg(ap, int)) : 0;
+}
 
 }  // namespace
 
@@ -50,59 +52,47 @@ std::vector<std::string> disarm_file_system_tripwire() {
 
 }  // namespace arplan::testing
 
+using arplan::testing::mode_of;
 using arplan::testing::next;
 using arplan::testing::note;
-using arplan::testing::takes_mode;
 
 extern "C" {
 
 int open(const char* path, int flags, ...) {
-  mode_t mode = 0;
-  if (takes_mode(flags)) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = static_cast<mode_t>(va_arg(ap, int));
-    va_end(ap);
-  }
+  va_list ap;
+  va_start(ap, flags);
+  const mode_t mode = mode_of(flags, ap);
+  va_end(ap);
   note(path);
   static auto real = next<int (*)(const char*, int, ...)>("open");
   return real(path, flags, mode);
 }
 
 int open64(const char* path, int flags, ...) {
-  mode_t mode = 0;
-  if (takes_mode(flags)) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = static_cast<mode_t>(va_arg(ap, int));
-    va_end(ap);
-  }
+  va_list ap;
+  va_start(ap, flags);
+  const mode_t mode = mode_of(flags, ap);
+  va_end(ap);
   note(path);
   static auto real = next<int (*)(const char*, int, ...)>("open64");
   return real(path, flags, mode);
 }
 
 int openat(int dir, const char* path, int flags, ...) {
-  mode_t mode = 0;
-  if (takes_mode(flags)) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = static_cast<mode_t>(va_arg(ap, int));
-    va_end(ap);
-  }
+  va_list ap;
+  va_start(ap, flags);
+  const mode_t mode = mode_of(flags, ap);
+  va_end(ap);
   note(path);
   static auto real = next<int (*)(int, const char*, int, ...)>("openat");
   return real(dir, path, flags, mode);
 }
 
 int openat64(int dir, const char* path, int flags, ...) {
-  mode_t mode = 0;
-  if (takes_mode(flags)) {
-    va_list ap;
-    va_start(ap, flags);
-    mode = static_cast<mode_t>(va_arg(ap, int));
-    va_end(ap);
-  }
+  va_list ap;
+  va_start(ap, flags);
+  const mode_t mode = mode_of(flags, ap);
+  va_end(ap);
   note(path);
   static auto real = next<int (*)(int, const char*, int, ...)>("openat64");
   return real(dir, path, flags, mode);
