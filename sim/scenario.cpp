@@ -38,12 +38,12 @@ ScenarioOutcome ScenarioRunner::run(const ScenarioInput& in) {
     out.duration = w.now();
     return out;
   };
-  if (!finite(in.robot) || !std::isfinite(in.cup_true.x) || !std::isfinite(in.cup_true.y) ||
+  if (!finite(in.goal) || !std::isfinite(in.cup_true.x) || !std::isfinite(in.cup_true.y) ||
       !std::isfinite(in.cup_estimate.x) || !std::isfinite(in.cup_estimate.y)) {
     return fail(Reason::InvalidInput);
   }
   if (const Reason r = w.place_cup(cup_, in.cup_true); r != Reason::None) return fail(r);
-  Pose2 pose = in.robot;
+  Pose2 pose = in.goal;
   if (in.face_table) {
     if (const Table* t = nearest_table(w.spec(), {pose.x, pose.y})) {
       pose.theta = heading_facing_table(*t, {pose.x, pose.y});

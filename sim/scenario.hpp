@@ -17,7 +17,7 @@ namespace arplan::sim {
 class SimWorld;
 
 struct ScenarioInput {
-  Pose2 robot;             // theta is ignored while `face_table` holds
+  Pose2 goal;              // where the base is to stand; theta is ignored while `face_table` holds
   bool face_table = true;  // turn the base squarely to the nearest table edge, as in the paper
   Vec2 cup_true;
   Vec2 cup_estimate;

@@ -154,7 +154,7 @@ int scenario(const std::vector<std::string>& args, std::ostream& out) {
   const std::string world_path = need(f, "--world");
   const auto r = parse_numbers(need(f, "--robot"), 2, 3, "--robot");
   ScenarioInput in;
-  in.robot = {r[0], r[1], r.size() > 2 ? r[2] : 0.0};
+  in.goal = {r[0], r[1], r.size() > 2 ? r[2] : 0.0};
   in.face_table = r.size() == 2;
   in.cup_true = parse_point(f, "--cup");
   in.cup_estimate = f.count("--estimate") ? parse_point(f, "--estimate") : in.cup_true;
@@ -165,7 +165,7 @@ int scenario(const std::vector<std::string>& args, std::ostream& out) {
       with_cup_at(load_world_file(world_path), cup, in.cup_true, "--cup " + need(f, "--cup"));
   {
     const SimWorld w(world, 0);
-    check_base_pose(w, {in.robot.x, in.robot.y}, "--robot " + need(f, "--robot"), "the robot at");
+    check_base_pose(w, {in.goal.x, in.goal.y}, "--robot " + need(f, "--robot"), "the robot at");
     if (!w.on_floor(in.cup_estimate))
       throw InputError("--estimate " + f.at("--estimate") + ": the estimate " +
                        point_text(in.cup_estimate) + " is not in the room");

@@ -62,7 +62,7 @@ SuccessMap sweep_success_map(const WorldSpec& world, const SweepRequest& rq,
       for (int i = first; i < last; ++i) {
         ScenarioInput in;
         const Vec2 c = map.centre(i % map.nx, i / map.nx);
-        in.robot = {c.x, c.y, 0};
+        in.goal = {c.x, c.y, 0};
         in.cup_true = rq.cup;
         in.cup_estimate = {rq.cup.x + rq.estimate_offset.x, rq.cup.y + rq.estimate_offset.y};
         in.arm = rq.arm;

@@ -36,7 +36,7 @@ double episodes_per_second(const WorldSpec& world, int n, bool reachable_only, i
   const auto t0 = Clock::now();
   for (int i = 0; i < n; ++i) {
     ScenarioInput in;
-    in.robot = {x(rng), y(rng), 0};
+    in.goal = {x(rng), y(rng), 0};
     in.cup_true = {-0.2, 0.1};
     in.cup_estimate = {-0.2 + 0.01 * (i % 3 - 1), 0.1};
     in.arm = i % 2 ? Arm::Left : Arm::Right;

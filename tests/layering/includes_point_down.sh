@@ -3,7 +3,7 @@
 # its own floor and the floors below, never one above (higher layers register into lower ones).
 set -u
 SOURCE=$1
-floors=(runtime stdlib embedding reasoning/prolog plans sim learning reasoning/planner cli)
+floors=(draw runtime stdlib embedding reasoning/prolog plans sim learning reasoning/planner cli)
 status=0
 for ((i = 0; i < ${#floors[@]}; i++)); do
   dir=$SOURCE/${floors[i]}

@@ -103,7 +103,7 @@ TEST(SuccessRegion, DeeperCupsNeedTheRobotCloserAndSucceedLess) {
 
 ScenarioInput in_front(Arm arm) {
   ScenarioInput in;
-  in.robot = {0.1, -0.45, 0};
+  in.goal = {0.1, -0.45, 0};
   in.cup_true = {0, 0.1};
   in.cup_estimate = {0, 0.1};
   in.arm = arm;
@@ -151,17 +151,17 @@ TEST(Scenario, TheSameSeedGivesTheSameOutcome) {
 TEST(Scenario, BadInputFailsWithAReason) {
   ScenarioRunner runner(testing::one_table_room());
   ScenarioInput in = in_front(Arm::Right);
-  in.robot.x = NAN;
+  in.goal.x = NAN;
   EXPECT_EQ(runner.run(in).reason, Reason::InvalidInput);
   in = in_front(Arm::Right);
   in.cup_estimate.y = INFINITY;
   EXPECT_EQ(runner.run(in).reason, Reason::InvalidInput);
   in = in_front(Arm::Right);
-  in.robot = {0, 0.4, 0};  // inside the table
+  in.goal = {0, 0.4, 0};  // inside the table
   const ScenarioOutcome inside = runner.run(in);
   EXPECT_EQ(inside.reason, Reason::Blocked);
   EXPECT_EQ(inside.collided_with, "table");
-  in.robot = {7, 0, 0};
+  in.goal = {7, 0, 0};
   EXPECT_EQ(runner.run(in).reason, Reason::OutOfBounds);
   in = in_front(Arm::Right);
   in.cup_true = {3, 3};  // off the table

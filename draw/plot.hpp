@@ -1,0 +1,116 @@
+// Pictures and plots over Cairo: one Plot is one page with a data rectangle, its axes, and the
+// marks drawn into it in data coordinates (metres for maps, anything for charts). It writes PNG
+// or SVG, chosen by the file's extension, with text in a real font. The library depends on
+// Cairo alone, so every layer from the simulator up draws with the same code.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace arplan::draw {
+
+struct DrawError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Point {
+  double x = 0, y = 0;
+};
+
+struct Range {
+  double lo = 0, hi = 1;
+};
+
+struct Colour {
+  double r = 0, g = 0, b = 0, a = 1;
+};
+
+namespace colours {
+inline constexpr Colour black{0, 0, 0}, white{1, 1, 1}, grey{0.55, 0.55, 0.55},
+    light_grey{0.85, 0.85, 0.85}, red{0.84, 0.15, 0.16}, green{0.17, 0.63, 0.17},
+    blue{0.12, 0.47, 0.71}, orange{1.0, 0.5, 0.05}, purple{0.58, 0.40, 0.74},
+    brown{0.55, 0.34, 0.29}, table_wood{0.80, 0.66, 0.47};
+}  // namespace colours
+
+// The colour of a probability or rate in [0, 1]: the paper's scale, red (0) through yellow to
+// green (1). Values outside are clamped.
+Colour probability_colour(double v);
+
+// The n-th of a fixed cycle of distinguishable colours, for series and boundaries.
+Colour series_colour(int n);
+
+struct Stroke {
+  Colour colour = colours::black;
+  double width = 1.0;   // in pixels (points in SVG)
+  bool dashed = false;
+};
+
+// Fill and outline of a closed shape; either may be absent.
+struct Shape {
+  bool filled = false;
+  Colour fill = colours::grey;
+  bool outlined = true;
+  Stroke outline{};
+};
+
+enum class Marker { Dot, Cross, Plus, Square, Star };
+
+// Cells of a regular grid: value(ix, iy) is the cell whose centre is origin + (ix, iy) * cell.
+// Row-major from the lowest y, as the simulator's and the learning layer's maps store them.
+struct GridView {
+  Point origin;
+  double cell = 1;
+  int nx = 0, ny = 0;
+  const float* values = nullptr;
+};
+
+struct LegendEntry {
+  std::string label;
+  Colour colour;
+  bool line = true;  // a short line, else a filled swatch
+};
+
+class Plot {
+ public:
+  // A page of width x height pixels showing the data rectangle x by y. With `equal_aspect`
+  // one metre is as long across as up, as a map needs; the data rectangle grows to fill.
+  Plot(int width, int height, Range x, Range y, bool equal_aspect = false);
+  ~Plot();
+  Plot(const Plot&) = delete;
+  Plot& operator=(const Plot&) = delete;
+
+  void title(const std::string& text);
+  void x_label(const std::string& text);
+  void y_label(const std::string& text);
+  // Ticks and grid lines on both axes, at round numbers.
+  void axes();
+
+  // Each cell in the colour of its value; cells below `hide_below` are left blank.
+  void heatmap(const GridView& grid, double hide_below = -1);
+  // The probability scale beside the data rectangle, 0 to 1, labelled.
+  void colour_bar(const std::string& label);
+
+  void polygon(const std::vector<Point>& corners, const Shape& shape);
+  // A rectangle of `length` along its own x axis and `width` across, turned by `yaw` radians.
+  void rectangle(Point centre, double yaw, double length, double width, const Shape& shape);
+  void circle(Point centre, double radius, const Shape& shape);  // radius in data units
+  void polyline(const std::vector<Point>& points, const Stroke& stroke);
+  void markers(const std::vector<Point>& points, Marker marker, Colour colour, double size = 6);
+  // An arrow from `from` to `to`, e.g. a robot's heading.
+  void arrow(Point from, Point to, const Stroke& stroke);
+  void horizontal_line(double y, const Stroke& stroke, const std::string& label = "");
+  // Text anchored at its left baseline, in data coordinates; `size` in pixels.
+  void text(Point at, const std::string& text, double size = 11, Colour colour = colours::black);
+  void legend(const std::vector<LegendEntry>& entries);
+
+  // Writes the page to `path`: PNG for ".png", SVG for ".svg", anything else a DrawError. The
+  // file appears whole or not at all (written beside it, then renamed).
+  void save(const std::string& path) const;
+
+ private:
+  struct Impl;
+  Impl* impl_;
+};
+
+}  // namespace arplan::draw
