@@ -88,6 +88,19 @@ Value trace_event(Ctx& cx, const Value* a, int n) {
   return Value::nil();
 }
 
+// (%set-run-header KEY VALUE): the next run's header holds VALUE printed readably under KEY
+// (a string); nil removes the key.
+Value set_run_header(Ctx& cx, const Value* a, int) {
+  if (!a[0].is(Type::String)) type_error(cx, a[0], "a header key (a string)");
+  std::map<std::string, TraceValue>& header = plans_of(cx).run_header();
+  const std::string key = a[0].as<String>()->data;
+  if (a[1].is_nil())
+    header.erase(key);
+  else
+    header[key] = TraceRecorder::sexp(cx, a[1]);
+  return a[1];
+}
+
 Value pm_execute(Ctx& cx, const Value* a, int) {
   return plans_of(cx).execute(cx, std::string(symbol_name(a[0])), a[1]);
 }
@@ -179,6 +192,9 @@ void install_task_natives(Runtime& rt) {
                    "(wait-duration SECONDS): lets SECONDS of simulated time pass for this task.");
   rt.define_native("%trace-event", trace_event, Arity::at_least(1),
                    "(%trace-event KIND KEY VALUE ...): adds an event to the run's trace.");
+  rt.define_native("%set-run-header", set_run_header, 2,
+                   "(%set-run-header KEY VALUE): records VALUE under KEY in the next run's trace "
+                   "header; nil removes it.");
   rt.define_native("pm-execute", pm_execute, 2,
                    "(pm-execute MODULE ACTION): runs ACTION on the process module named MODULE.");
   rt.define_native("register-process-module", register_process_module_native, 2,

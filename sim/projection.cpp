@@ -1,9 +1,11 @@
 #include "sim/projection.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <exception>
 #include <memory>
+#include <string>
 
 #include "plans/plan_runtime.hpp"
 #include "runtime/errors.hpp"
@@ -229,6 +231,25 @@ Value reset_projection(Ctx& cx, const Value*, int) {
   return Value::nil();
 }
 
+// The world's tables as the plan layer's *supporting-planes* (plans/lisp/50-goals.lisp), written
+// as Lisp text and read back, which keeps every value rooted while the list is built.
+std::string lisp_float(double x) {
+  char text[64];
+  const auto end = std::to_chars(text, text + sizeof text, x).ptr;
+  std::string s(text, end);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string supporting_planes_text(const WorldSpec& world) {
+  std::string out = "(";
+  for (const Table& t : world.tables)
+    out += "(:name " + t.name + " :centre (" + lisp_float(t.pose.x) + " " + lisp_float(t.pose.y) +
+           ") :yaw " + lisp_float(t.pose.theta) + " :length " + lisp_float(t.length) + " :width " +
+           lisp_float(t.width) + " :height " + lisp_float(t.height) + ")";
+  return out + ")";
+}
+
 }  // namespace
 
 void install_projection(Runtime& rt, const WorldSpec& world, uint64_t seed) {
@@ -242,8 +263,13 @@ void install_projection(Runtime& rt, const WorldSpec& world, uint64_t seed) {
   plans.run_header()["seed"] = static_cast<int64_t>(seed);
   Value reset = rt.define_native("%reset-projection", reset_projection, 0,
                                  "Puts the projection world back as its file describes it.");
-  run_on_main_stack(
-      rt, [&] { rt.main().call(Value::object(rt.intern("add-run-start-hook")), {reset}); });
+  run_on_main_stack(rt, [&] {
+    Ctx& cx = rt.main();
+    cx.call(Value::object(rt.intern("add-run-start-hook")), {reset});
+    Value planes = cx.call(Value::object(rt.intern("read-from-string")),
+                           {rt.make_string(supporting_planes_text(world))});
+    rt.intern("*supporting-planes*")->value = planes;
+  });
 }
 
 }  // namespace arplan::sim

@@ -167,7 +167,12 @@ and returned."
                      (designator-error-reason c)))))
 
 ;;; Resolvers: per class, tried by descending priority, then in registration order.
-(defstruct designator-resolver class name function priority order)
+;;; Priorities are CRAM's location-generator priorities turned round: CRAM tries the smaller
+;;; number first, here the larger one goes first (the shipped well-in-reach resolver is at 0,
+;;; learning/'s ARPLACE resolver at 10). All applicable resolvers' solutions form one sequence,
+;;; as CRAM appends its generators' lazy lists: next-solution goes on to the next resolver once
+;;; one is exhausted. A resolver may also give a RECONSIDER function (see reconsider-location).
+(defstruct designator-resolver class name function priority order reconsider)
 
 (defvar *designator-resolvers* nil)
 (defvar *designator-resolver-count* 0)
@@ -183,16 +188,21 @@ and returned."
   (when *designator-solution-recorder* (funcall *designator-solution-recorder* d solution))
   (when *designator-resolution-hook* (funcall *designator-resolution-hook* d solution)))
 
-(defun register-designator-resolver (class name function &key (priority 0))
+(defun register-designator-resolver (class name function &key (priority 0) reconsider)
   "Registers FUNCTION, which takes a designator of CLASS and returns a list of solutions (nil
-when it does not apply), as resolver NAME. A resolver of the same class and name is replaced
-and keeps its place in the registration order. Returns NAME."
+when it does not apply), as resolver NAME, tried before resolvers of a lower PRIORITY. A
+resolver of the same class and name is replaced and keeps its place in the registration order.
+RECONSIDER, when given, is a function of (designator pose-reached) that says whether a solution
+it gave should be computed again now (reconsider-location). Returns NAME."
   (unless (and name (symbolp name))
     (error 'type-error :format-control "register-designator-resolver: the name ~s is not a symbol"
                        :format-arguments (list name)))
   (unless (functionp function)
     (error 'type-error :format-control "register-designator-resolver: ~s is not a function"
                        :format-arguments (list function)))
+  (unless (or (null reconsider) (functionp reconsider))
+    (error 'type-error :format-control "register-designator-resolver: the reconsider function ~s is not a function"
+                       :format-arguments (list reconsider)))
   (unless (realp priority)
     (error 'type-error :format-control "register-designator-resolver: the priority ~s is not a number"
                        :format-arguments (list priority)))
@@ -201,6 +211,7 @@ and keeps its place in the registration order. Returns NAME."
                        *designator-resolvers*))
          (entry (make-designator-resolver
                  :class class :name name :function function :priority priority
+                 :reconsider reconsider
                  :order (if old (designator-resolver-order old) (incf *designator-resolver-count*)))))
     (setq *designator-resolvers*
           (sort (cons entry (remove old *designator-resolvers*))
@@ -287,6 +298,34 @@ is none. Calling it again on D returns the same designator."
   (reference d)
   (let ((more (designator-more-solutions d)))
     (and more (funcall more))))
+
+;;; Least commitment. A solution computed from a belief may be worth computing again once the
+;;; belief changes (a closer look at the object): the resolver that gave LOCATION's solution
+;;; decides, through its reconsider function, whether the robot, now at POSE, should move.
+;;; When it says so, the answer is a new designator of LOCATION's description equated to it
+;;; (its newest description, not yet resolved); else nil. Resolvers without a reconsider
+;;; function (well-in-reach: FIXED commits to its first answer) never move the robot.
+(defun reconsider-location (location pose)
+  "A new location designator for LOCATION's description when the resolver that gave its
+solution wants it computed again with the robot at POSE (x y theta); nil otherwise."
+  (%designator-check location 'reconsider-location)
+  (let* ((source (designator-solution-source location))
+         (resolver (find-if (lambda (r) (and (eq (designator-resolver-class r)
+                                                 (designator-class location))
+                                             (eq (designator-resolver-name r) source)))
+                            *designator-resolvers*))
+         (reconsider (and resolver (designator-resolver-reconsider resolver))))
+    (when (and reconsider (funcall reconsider location pose))
+      (let ((fresh (%new-designator (designator-class location)
+                                    (designator-description location) nil)))
+        (equate (current-desig location) fresh)
+        fresh))))
+
+;;; Which resolvers answer `(a location (to reach) (object ?o))`: :arplace lets learning/'s
+;;; ARPLACE resolver (priority 10) answer when it is installed; :fixed makes it decline, so the
+;;; FIXED well-in-reach resolver below does. `rpl run --locations arplace|fixed` sets it.
+(defvar *location-strategy* :arplace
+  "How places to reach objects are chosen: :arplace (learned maps, the default) or :fixed.")
 
 ;;; The paper's FIXED baseline: stand at one fixed offset from the object, per arm.
 (defparameter *well-in-reach-offsets*

@@ -100,6 +100,21 @@
 ;;; The robot's belief about where its base is, kept up to date by navigation.
 (defvar *robot-pose* (make-fluent :name 'robot-pose :value nil :traced t))
 
+;;; What the robot's map knows of the tables that objects stand on: a list of
+;;; (:name NAME :centre (x y) :yaw YAW :length L :width W :height H), the centre of each table's
+;;; top in the world, its yaw, its length along its own x axis, its width across, and its top's
+;;; height. A projection fills it from the world file (sim/projection.cpp); a robot, from its
+;;; map. Every run records it in its trace's header ("supporting-planes"), so that a saved trace
+;;; can be reasoned about without the world file, as can the run's *location-strategy*
+;;; ("locations").
+(defvar *supporting-planes* nil
+  "The tables objects stand on: ((:name n :centre (x y) :yaw r :length l :width w :height h) ...).")
+
+(add-run-start-hook
+ (lambda ()
+   (%set-run-header "supporting-planes" *supporting-planes*)
+   (%set-run-header "locations" *location-strategy*)))
+
 (defun %set-robot-pose (pose) (setf (value *robot-pose*) pose))
 
 ;; Poses (x y theta) closer than a centimetre and a hundredth of a radian are the same place.
