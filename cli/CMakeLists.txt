@@ -2,8 +2,9 @@
 # of its own so that tests/sandbox probes the same natives.
 add_library(arplan_rpl_lisp STATIC rpl_lisp.cpp sim_loader.cpp)
 target_link_libraries(arplan_rpl_lisp PUBLIC arplan_interpreter arplan_prolog arplan_plans
-                      PRIVATE ${CMAKE_DL_LIBS})
+                      arplan_arplace_lisp PRIVATE ${CMAKE_DL_LIBS})
 add_executable(rpl
+  arplace_command.cpp
   golden_test_command.cpp
   main.cpp
   projection.cpp
@@ -21,4 +22,7 @@ target_link_libraries(rpl PRIVATE ${EDITLINE_LIBRARY})
 target_link_libraries(rpl PRIVATE ${CMAKE_DL_LIBS})
 if(ARPLAN_BUILD_SIM)
   add_dependencies(rpl arplan_sim_module)
+  # World files for `rpl arplace --world`: plain parsing, no simulator (sim/CMakeLists.txt).
+  target_link_libraries(rpl PRIVATE arplan_world)
+  target_compile_definitions(rpl PRIVATE ARPLAN_HAVE_WORLD_FILES=1)
 endif()

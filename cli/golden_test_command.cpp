@@ -4,6 +4,7 @@
 //   ;; world: ../../examples/worlds/kitchen.rpl     (relative to the plan file)
 //   ;; seed: 3
 //   ;; plan: NAME                                    (optional: the file's last top-level plan)
+//   ;; locations: fixed                              (optional: rpl run's --locations; arplace)
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -47,6 +48,7 @@ bool read_header(const fs::path& plan, ProjectionRequest& request, std::string& 
     value.erase(0, value.find_first_not_of(' '));
     if (key == "world") request.world_file = (plan.parent_path() / value).string();
     if (key == "plan") request.plan = value;
+    if (key == "locations") request.locations = value;
     if (key == "seed") {
       char* end = nullptr;
       request.seed = std::strtoull(value.c_str(), &end, 10);
@@ -55,6 +57,8 @@ bool read_header(const fs::path& plan, ProjectionRequest& request, std::string& 
   }
   if (request.world_file.empty())
     error = "its header has no ';; world: FILE' line";
+  else if (!valid_location_strategy(request.locations))
+    error = "its ';; locations:' line names " + request.locations + ", not arplace or fixed";
   else if (!seeded)
     error = "its header has no ';; seed: N' line";
   return error.empty();

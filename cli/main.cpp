@@ -19,8 +19,10 @@ namespace {
 constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
        rpl [options] -e EXPR
        rpl run PLAN.rpl --world WORLD.rpl [--seed N] [--trace FILE] [--dot FILE]
+                [--locations arplace|fixed]
        rpl trace TRACE.jsonl 'QUERY'
        rpl test DIR [--update]
+       rpl arplace --cup X,Y[,SXX,SXY,SYY] [--cup ...] [options]
        rpl sim scenario|sweep|render ...
 
   FILE.rpl            load and run a file of Lisp forms
@@ -29,6 +31,7 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
   run ...             project a plan in a simulated world and summarise the run
   trace ...           answer a Prolog query over a saved execution trace
   test ...            golden-trace regression tests over a directory of plans
+  arplace ...         where to stand to grasp cups: an ARPLACE map (rpl arplace --help)
   sim ...             the simulator on its own (rpl sim --help)
 
 options:
@@ -80,6 +83,7 @@ int run(int argc, char** argv) {
     if (command == "run") return arplan::cli::run_command(rest);
     if (command == "trace") return arplan::cli::trace_command(rest);
     if (command == "test") return arplan::cli::golden_test_command(rest);
+    if (command == "arplace") return arplan::cli::arplace_command(rest);
   }
   arplan::Interpreter::Options options;
   std::vector<std::string> expressions;

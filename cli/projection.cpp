@@ -8,7 +8,15 @@
 
 namespace arplan::cli {
 
+bool valid_location_strategy(const std::string& name) {
+  return name == "arplace" || name == "fixed";
+}
+
 bool project(const ProjectionRequest& request, Projection& out, std::ostream& err) {
+  if (!valid_location_strategy(request.locations)) {
+    err << "rpl: unknown location strategy " << request.locations << " (arplace or fixed)\n";
+    return false;
+  }
   std::string error;
   const sim::SimModule* sim = load_sim_module(error);
   if (!sim) {
@@ -23,6 +31,7 @@ bool project(const ProjectionRequest& request, Projection& out, std::ostream& er
     return false;
   }
   try {
+    lisp.call("set", {lisp.symbol("*location-strategy*"), lisp.eval(":" + request.locations)});
     lisp.load_file(request.plan_file);
     out.plan = request.plan.empty() ? lisp.print(lisp.eval("(car (last *top-level-plans*))"), false)
                                     : request.plan;

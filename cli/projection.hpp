@@ -16,7 +16,12 @@ struct ProjectionRequest {
   std::string world_file;
   uint64_t seed = 1;
   std::string plan;  // the top-level plan to run; the file's last one when empty
+  // How places to reach objects are chosen (*location-strategy*): "arplace" or "fixed".
+  std::string locations = "arplace";
 };
+
+// Whether `name` is a location strategy `rpl run --locations` and golden headers accept.
+bool valid_location_strategy(const std::string& name);
 
 struct Projection {
   std::unique_ptr<Interpreter> lisp;  // kept, so the REPL can look at the run afterwards

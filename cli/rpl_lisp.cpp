@@ -1,6 +1,7 @@
 #include "cli/rpl_lisp.hpp"
 
 #include "cli/sim_loader.hpp"
+#include "learning/arplace_lisp.hpp"
 #include "plans/plans.hpp"
 #include "reasoning/prolog/prolog.hpp"
 
@@ -9,6 +10,7 @@ namespace arplan::cli {
 void install_rpl_lisp(Interpreter& lisp) {
   install_prolog(lisp.runtime());
   install_plans(lisp.runtime());
+  learning::install_arplace_lisp(lisp.runtime());
   define_use_world(lisp);
 }
 

@@ -15,7 +15,9 @@ namespace {
 
 constexpr const char* kRunUsage =
     "usage: rpl run PLAN.rpl --world WORLD.rpl [--seed N] [--plan NAME] [--trace FILE] "
-    "[--dot FILE]\n";
+    "[--dot FILE] [--locations arplace|fixed]\n"
+    "  --locations   how places to reach objects are chosen: the learned ARPLACE maps (the\n"
+    "                default) or FIXED, one offset per arm from the object (well-in-reach)\n";
 
 int run_usage(const std::string& message) {
   std::cerr << "rpl run: " << message << "\n" << kRunUsage;
@@ -54,6 +56,9 @@ int run_command(const std::vector<std::string>& args) {
       if (!value(request.plan)) return run_usage("--plan needs a plan name");
     } else if (a == "--trace") {
       if (!value(trace_file)) return run_usage("--trace needs a file name");
+    } else if (a == "--locations") {
+      if (!value(request.locations) || !valid_location_strategy(request.locations))
+        return run_usage("--locations needs arplace or fixed");
     } else if (a == "--dot") {
       if (!value(dot_file)) return run_usage("--dot needs a file name");
     } else if (!a.empty() && a[0] == '-') {

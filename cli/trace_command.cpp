@@ -4,6 +4,7 @@
 
 #include "cli/plan_commands.hpp"
 #include "embedding/interpreter.hpp"
+#include "learning/arplace_lisp.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
 #include "plans/trace_io.hpp"
@@ -38,6 +39,7 @@ int trace_command(const std::vector<std::string>& args) {
   Interpreter lisp;
   install_prolog(lisp.runtime());
   install_plans(lisp.runtime());
+  learning::install_arplace_lisp(lisp.runtime());
   plans::PlanRuntime::of(lisp.runtime()).use_loaded_trace(std::move(trace));
   try {
     Handle query = lisp.call("read-from-string", {lisp.string(args[1])});

@@ -22,6 +22,13 @@ target_link_libraries(arplan_sim_simbody PRIVATE ${Simbody_LIBRARIES} Eigen3::Ei
 # sanitizers) GCC 12 reports that as out of bounds inside Simbody's own headers.
 target_compile_options(arplan_sim_simbody PRIVATE -Wno-array-bounds)
 
+# World files are plain parsing (the runtime's reader, no Simbody, no FCL): their objects are
+# also linked into `rpl` itself, so that `rpl arplace --world` reads a world without loading
+# the simulator module.
+add_library(arplan_world OBJECT world_file.cpp world_reader.cpp world_spec.cpp)
+set_target_properties(arplan_world PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(arplan_world PUBLIC ${PROJECT_SOURCE_DIR})
+
 # The layer's objects, built once and linked two ways: into the static arplan_sim for tests,
 # benchmarks and C++ hosts, and into the module `rpl` loads on demand (see sim_module.hpp).
 add_library(arplan_sim_objects OBJECT
@@ -40,16 +47,14 @@ add_library(arplan_sim_objects OBJECT
   sim_command.cpp
   sim_world.cpp
   sweep.cpp
-  world_file.cpp
-  world_reader.cpp
-  world_spec.cpp
 )
 set_target_properties(arplan_sim_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(arplan_sim_objects PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(arplan_sim_objects
   PUBLIC Eigen3::Eigen
   PRIVATE fcl ccd PNG::PNG nlohmann_json::nlohmann_json)
-set(SIM_OBJECTS $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>)
+set(SIM_OBJECTS $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>
+                $<TARGET_OBJECTS:arplan_world>)
 set(SIM_SYSTEM_LIBRARIES ${Simbody_LIBRARIES} fcl ccd PNG::PNG Threads::Threads)
 
 add_library(arplan_sim STATIC ${SIM_OBJECTS})
