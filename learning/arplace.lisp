@@ -1,15 +1,16 @@
 ;;; ARPLACE in the plan language: where to stand to grasp an object, as a probability map
 ;;; learned from experience (the paper's Section V), and the location resolver that uses it.
 ;;; The maps themselves are computed in C++ (learning/arplace_lisp.cpp); this file turns
-;;; designators and the plan layer's beliefs into their inputs.
+;;; designators and the plan layer's beliefs into their inputs. The parameters are defvars, so
+;;; a program's setq made before this file loads (it loads on first need) is kept.
 
-(defparameter *arplace-samples* 100
+(defvar *arplace-samples* 100
   "Monte Carlo samples of the object's position per map (the paper's 100).")
-(defparameter *arplace-seed* 1
+(defvar *arplace-seed* 1
   "The seed of the Monte Carlo sampling and of arplace-sample: the same belief, the same map.")
-(defparameter *arplace-models* nil
+(defvar *arplace-models* nil
   "The GSM files per arm, (:left FILE :right FILE); an arm left out uses the shipped model.")
-(defparameter *arplace-allow-extrapolation* nil
+(defvar *arplace-allow-extrapolation* nil
   "When true, an object outside a GSM's training range gets a map with a warning, not an error.")
 
 ;; The robot's pose covariance (xx xy yy) as localisation reports it, from the traced fluent
@@ -73,10 +74,10 @@ arm each: two values, the product map and the list of arms, one per object, in o
 ;;; arm grasps which object; location-arms and location-probability read them from any
 ;;; designator of its chain.
 
-(defparameter *arplace-solution-samples* 10
+(defvar *arplace-solution-samples* 10
   "How many sampled poses follow the best one among an ARPLACE location's solutions.")
 
-(defparameter *arplace-reconsider-fraction* 0.8
+(defvar *arplace-reconsider-fraction* 0.8
   "Least commitment: after a closer look, the robot moves again when the new map gives the
 pose it reached less than this fraction of the new map's best probability.")
 
@@ -143,5 +144,5 @@ pose it reached less than this fraction of the new map's best probability.")
 
 ;;; Prolog: (optimized-action-location ?object-1 ?object-2 ?location) holds when the best
 ;;; joint place of the two objects (their beliefs in the trace) has a probability above this.
-(defparameter *optimized-location-threshold* 0.85
+(defvar *optimized-location-threshold* 0.85
   "optimized-action-location holds only for joint places more likely than this to succeed.")

@@ -1,5 +1,6 @@
 #include "learning/arplace_prolog.hpp"
 
+#include <cmath>
 #include <map>
 
 #include "learning/arplace_lisp.hpp"
@@ -90,9 +91,10 @@ PlaceQuery trace_query(Ctx& cx, const Trace& trace) {
 
 double threshold(Ctx& cx) {
   Value t = cx.rt.intern("*optimized-location-threshold*")->value;
-  if (t.is_fixnum()) return static_cast<double>(t.as_fixnum());
-  if (t.is(Type::Float) && t.as<Float>()->value >= 0 && t.as<Float>()->value <= 1)
-    return t.as<Float>()->value;
+  const double p = t.is_fixnum() ? static_cast<double>(t.as_fixnum())
+                   : t.is(Type::Float) ? t.as<Float>()->value
+                                       : NAN;
+  if (p >= 0 && p <= 1) return p;
   simple_error(cx, std::string(kWho) + ": *optimized-location-threshold* is " +
                        print_to_string(cx, t) + ", not a probability from 0 to 1");
 }
