@@ -15,23 +15,38 @@ namespace arplan::cli {
 namespace {
 
 constexpr const char* kTraceUsage =
-    "usage: rpl trace TRACE.jsonl 'QUERY'\n"
-    "  e.g. rpl trace run.jsonl '(and (task-goal ?t ?g) (task-outcome ?t :failed))'\n";
+    "usage: rpl trace TRACE.jsonl 'QUERY' [--gsm FILE ...]\n"
+    "  e.g. rpl trace run.jsonl '(and (task-goal ?t ?g) (task-outcome ?t :failed))'\n"
+    "  --gsm  a GSM file for optimized-action-location, for the arm it was learned for\n"
+    "         (default: the shipped models)\n";
 
 }  // namespace
 
-int trace_command(const std::vector<std::string>& args) {
-  if (args.size() == 1 && (args[0] == "-h" || args[0] == "--help")) {
+int trace_command(const std::vector<std::string>& all_args) {
+  if (all_args.size() == 1 && (all_args[0] == "-h" || all_args[0] == "--help")) {
     std::cout << kTraceUsage;
     return 0;
+  }
+  std::vector<std::string> args, gsm_files;
+  for (size_t i = 0; i < all_args.size(); ++i) {
+    if (all_args[i] != "--gsm") {
+      args.push_back(all_args[i]);
+    } else if (i + 1 < all_args.size()) {
+      gsm_files.push_back(all_args[++i]);
+    } else {
+      std::cerr << "rpl trace: --gsm needs a file name\n" << kTraceUsage;
+      return 2;
+    }
   }
   if (args.size() != 2) {
     std::cerr << "rpl trace: give a trace file and one query\n" << kTraceUsage;
     return 2;
   }
   plans::Trace trace;
+  std::vector<learning::Arm> arms;  // of each GSM file
   try {
     trace = plans::load_trace_file(args[0]);
+    for (const std::string& file : gsm_files) arms.push_back(learning::read_gsm(file).arm);
   } catch (const std::exception& e) {
     std::cerr << e.what() << "\n";
     return 1;
@@ -42,6 +57,13 @@ int trace_command(const std::vector<std::string>& args) {
   learning::install_arplace_lisp(lisp.runtime());
   plans::PlanRuntime::of(lisp.runtime()).use_loaded_trace(std::move(trace));
   try {
+    if (!gsm_files.empty()) {
+      Handle models = lisp.nil();  // *arplace-models*: (:left FILE :right FILE)
+      for (size_t i = gsm_files.size(); i-- > 0;)
+        models = lisp.call("list*", {lisp.eval(std::string(":") + learning::arm_name(arms[i])),
+                                     lisp.string(gsm_files[i]), models});
+      lisp.call("set", {lisp.symbol("*arplace-models*"), models});
+    }
     Handle query = lisp.call("read-from-string", {lisp.string(args[1])});
     Handle answers = lisp.call("force-ll", {lisp.call("prolog", {query})});
     Handle count = lisp.call("length", {answers});

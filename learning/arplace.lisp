@@ -23,7 +23,7 @@
 (defun %arplace-options ()
   (list :planes *supporting-planes* :robot-covariance (%robot-pose-covariance)
         :models *arplace-models* :samples *arplace-samples* :seed *arplace-seed*
-        :extrapolate *arplace-allow-extrapolation*))
+        :extrapolate *arplace-allow-extrapolation* :threshold *optimized-location-threshold*))
 
 ;; The belief an object designator's last perception left: (position covariance).
 (defun %object-belief (object who)

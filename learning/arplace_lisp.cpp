@@ -237,12 +237,21 @@ std::vector<TableGeometry> tables_from_planes(Ctx& cx, Value planes, const char*
     Value name = getf(plane, "name");
     if (!name.is(Type::Symbol) && !name.is(Type::String)) bad(cx, who, plane, what);
     t.name = name.is(Type::String) ? name.as<String>()->data : std::string(symbol_name(name));
-    const std::vector<double> centre = reals(cx, getf(plane, "centre"), 2, 2, who, what);
-    t.centre = {centre[0], centre[1]};
-    t.yaw = real(cx, getf(plane, "yaw"), who, what);
-    t.length = real(cx, getf(plane, "length"), who, what);
-    t.width = real(cx, getf(plane, "width"), who, what);
-    t.height = real(cx, getf(plane, "height"), who, what);
+    // A faulty field is reported with its whole plane, so the plane can be found.
+    auto field = [&](const char* key) {
+      Value v = getf(plane, key);
+      if (!v.is_fixnum() && !v.is(Type::Float)) bad(cx, who, plane, what);
+      return real(cx, v, who, what);
+    };
+    Value centre = getf(plane, "centre");
+    if (!centre.is_cons() || !cdr(centre).is_cons() || !cdr(cdr(centre)).is_nil())
+      bad(cx, who, plane, what);
+    const std::vector<double> xy = reals(cx, centre, 2, 2, who, what);
+    t.centre = {xy[0], xy[1]};
+    t.yaw = field("yaw");
+    t.length = field("length");
+    t.width = field("width");
+    t.height = field("height");
     if (t.length <= 0 || t.width <= 0) bad(cx, who, plane, what);
     tables.push_back(std::move(t));
   }

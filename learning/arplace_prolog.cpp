@@ -69,8 +69,7 @@ std::vector<size_t> allowed(PredicateCall& call, int i, const std::vector<Traced
 }
 
 // The query as the trace describes the world, Lisp's parameters for the rest.
-PlaceQuery trace_query(Ctx& cx, const Trace& trace) {
-  Value options = cx.call(Value::object(cx.rt.intern("%arplace-options")), {});
+PlaceQuery trace_query(Ctx& cx, const Trace& trace, Value options) {
   PlaceQuery q = place_query_from_options(cx, options, kWho);
   if (const auto* planes = field_as<std::string>(trace.header, "supporting-planes"))
     q.tables = tables_from_planes(cx, sexp(cx, *planes), kWho);
@@ -89,9 +88,12 @@ PlaceQuery trace_query(Ctx& cx, const Trace& trace) {
   return q;
 }
 
-double threshold(Ctx& cx) {
-  Value t = cx.rt.intern("*optimized-location-threshold*")->value;
-  const double p = t.is_fixnum() ? static_cast<double>(t.as_fixnum())
+// The threshold the options carry (*optimized-location-threshold*, as bound where the query runs).
+double threshold(Ctx& cx, Value options) {
+  Value t = Value::nil();
+  for (Value p = options; p.is_cons() && cdr(p).is_cons(); p = cdr(cdr(p)))
+    if (car(p).is(Type::Symbol) && symbol_name(car(p)) == "threshold") t = car(cdr(p));
+  const double p = t.is_fixnum()       ? static_cast<double>(t.as_fixnum())
                    : t.is(Type::Float) ? t.as<Float>()->value
                                        : NAN;
   if (p >= 0 && p <= 1) return p;
@@ -124,8 +126,11 @@ Answers optimized_action_location(PredicateCall& call) {
     for (size_t j : allowed(call, 1, *beliefs))
       if (i != j) pairs.emplace_back(i, j);
   if (pairs.empty()) return nullptr;
-  const PlaceQuery query = trace_query(cx, *trace);
-  return [beliefs, pairs, query, next = size_t{0}](PredicateCall& c) mutable {
+  StackMark mark(cx);
+  Value& options = cx.push(cx.call(Value::object(cx.rt.intern("%arplace-options")), {}));
+  const double least = threshold(cx, options);
+  const PlaceQuery query = trace_query(cx, *trace, options);
+  return [beliefs, pairs, query, least, next = size_t{0}](PredicateCall& c) mutable {
     Ctx& cx = c.cx();
     while (next < pairs.size()) {
       const auto [i, j] = pairs[next++];
@@ -133,7 +138,7 @@ Answers optimized_action_location(PredicateCall& call) {
       JointPlaceResult joint = with_lisp_errors(cx, kWho, [&] {
         return joint_place(query, {a.belief, b.belief});
       });
-      if (joint.place.map.max() <= threshold(cx)) continue;
+      if (joint.place.map.max() <= least) continue;
       if (c.unify(0, sexp(cx, a.object)) && c.unify(1, sexp(cx, b.object)) &&
           c.unify(2, location_term(cx, joint.place, a, b)))
         return true;
