@@ -46,3 +46,10 @@ if(ARPLAN_BUILD_SIM)
   set_tests_properties(cli.plan_commands PROPERTIES PASS_REGULAR_EXPRESSION
                        "all rpl plan command checks passed")
 endif()
+
+if(ARPLAN_BUILD_SIM)
+  add_test(NAME cli.arplace_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/arplace_command.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.arplace_command PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl arplace checks passed")
+endif()
