@@ -1,5 +1,22 @@
-# Layer 5: learning ARPLACEs.
+# Layer 5: learning ARPLACEs. The online half (a GSM file in, an ARPLACE map out) needs only
+# Eigen and nlohmann-json, so it builds without the simulator, as a real robot would use it.
 find_package(Eigen3 CONFIG REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
+
+add_library(arplan_arplace STATIC
+  arplace.cpp
+  atomic_file.cpp
+  coverage_grid.cpp
+  geometry.cpp
+  gsm.cpp
+  gsm_file.cpp
+  map_merging.cpp
+  pose_convolution.cpp
+  probability_map.cpp
+)
+set_target_properties(arplan_arplace PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(arplan_arplace PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(arplan_arplace PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 
 # ARPLACE in the plan language: the Lisp functions, the location resolver and the Prolog
 # predicate optimized-action-location, over the online half (arplan_arplace). Never the
@@ -20,4 +37,4 @@ add_library(arplan_arplace_lisp STATIC
 )
 target_include_directories(arplan_arplace_lisp PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(arplan_arplace_lisp PUBLIC arplan_arplace arplan_plans arplan_prolog
-                      arplan_runtime Eigen3::Eigen)
+                      arplan_runtime)
