@@ -3,7 +3,8 @@
 // so the trace predicates answer the same on both.
 //
 // File format (JSON Lines): the first line is the header, {"arplan-trace": 1, ...} with the
-// run's metadata (plan, world, seed); then one event per line, in the order they happened.
+// run's metadata (plan, world, seed; locations, the *location-strategy*; supporting-planes,
+// the printed *supporting-planes*, when there are any); then one event per line, in order.
 // Keys are sorted and floats are printed with 6 decimals, so golden files diff cleanly.
 // Every event has "ev" (its kind) and "t" (simulated seconds). The other keys by kind:
 //
