@@ -102,6 +102,8 @@ const Gsm& gsm_file(Ctx& cx, const std::string& path, Arm arm, const char* who) 
     std::unique_ptr<Gsm> gsm;
   };
   static std::map<std::string, Cached> cache;
+  // Only the shipped models, compiled in, are open to sandboxed code.
+  if (cx.rt.sandboxed) refuse_file_access(cx, who);
   struct stat st {};
   if (stat(path.c_str(), &st) != 0)
     simple_error(cx, std::string(who) + ": " + path + ": no such GSM file");

@@ -55,6 +55,14 @@ bad 2 "--cup 0,a: expected X,Y" --cup 0,a
 bad 2 "give at least one --cup" "${G[@]}"
 bad 2 "--arm needs left, right or both" --cup 0,0.1 --arm middle
 
+# In the sandbox only the shipped models are open: a GSM file is refused like any file.
+"$RPL" --sandbox -e "(progn (setq *arplace-models* '(:left \"$DATA/circle-left.gsm.json\"))
+  (setq *supporting-planes* '((:name t1 :centre (0.0 0.4) :yaw 0.0 :length 1.6 :width 0.8 :height 0.75)))
+  (arplace (make-effective-designator (make-designator 'object nil)
+             :data '(:position (0.0 0.1 0.77))) :arm :left))" >"$out/o" 2>"$out/e"
+[ $? -eq 1 ] && grep -q "arplace: file access is disabled in the sandbox" "$out/e" ||
+  fail "a sandboxed GSM file: $(cat "$out/e")"
+
 # rpl run --locations: FIXED's places, recorded in the header; a bad strategy is a usage error.
 plan=$out/plan.rpl
 {
