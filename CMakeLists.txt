@@ -30,6 +30,7 @@ enable_testing()
 include(GoogleTest)
 find_package(GTest REQUIRED)
 
+add_subdirectory(draw)
 add_subdirectory(runtime)
 add_subdirectory(stdlib)
 add_subdirectory(embedding)

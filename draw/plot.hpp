@@ -42,7 +42,7 @@ Colour series_colour(int n);
 
 struct Stroke {
   Colour colour = colours::black;
-  double width = 1.0;   // in pixels (points in SVG)
+  double width = 1.0;  // in pixels (points in SVG)
   bool dashed = false;
 };
 
@@ -55,6 +55,9 @@ struct Shape {
 };
 
 enum class Marker { Dot, Cross, Plus, Square, Star };
+
+// Where a text's anchor point lies on its baseline.
+enum class Align { Left, Centre, Right };
 
 // Cells of a regular grid: value(ix, iy) is the cell whose centre is origin + (ix, iy) * cell.
 // Row-major from the lowest y, as the simulator's and the learning layer's maps store them.
@@ -74,11 +77,17 @@ struct LegendEntry {
 class Plot {
  public:
   // A page of width x height pixels showing the data rectangle x by y. With `equal_aspect`
-  // one metre is as long across as up, as a map needs; the data rectangle grows to fill.
+  // one metre is as long across as up, as a map needs; the data rectangle grows to fill. An
+  // empty or non-finite range, or a page of no or absurd size, is a DrawError.
   Plot(int width, int height, Range x, Range y, bool equal_aspect = false);
   ~Plot();
   Plot(const Plot&) = delete;
   Plot& operator=(const Plot&) = delete;
+  Plot(Plot&& other) noexcept;
+  Plot& operator=(Plot&& other) noexcept;
+
+  int width() const;
+  int height() const;
 
   void title(const std::string& text);
   void x_label(const std::string& text);
@@ -88,6 +97,9 @@ class Plot {
 
   // Each cell in the colour of its value; cells below `hide_below` are left blank.
   void heatmap(const GridView& grid, double hide_below = -1);
+  // Each cell in its own colour, laid out as a GridView (row-major from the lowest y); a colour
+  // with alpha 0 leaves its cell blank. For maps of categories rather than probabilities.
+  void cells(Point origin, double cell, int nx, int ny, const std::vector<Colour>& colours);
   // The probability scale beside the data rectangle, 0 to 1, labelled.
   void colour_bar(const std::string& label);
 
@@ -100,9 +112,18 @@ class Plot {
   // An arrow from `from` to `to`, e.g. a robot's heading.
   void arrow(Point from, Point to, const Stroke& stroke);
   void horizontal_line(double y, const Stroke& stroke, const std::string& label = "");
-  // Text anchored at its left baseline, in data coordinates; `size` in pixels.
-  void text(Point at, const std::string& text, double size = 11, Colour colour = colours::black);
+  // Text anchored on its baseline (at its left end unless `align` says otherwise), in data
+  // coordinates; `size` in pixels.
+  void text(Point at, const std::string& text, double size = 11, Colour colour = colours::black,
+            Align align = Align::Left);
+  // Beside the data rectangle, right of the colour bar if there is one.
   void legend(const std::vector<LegendEntry>& entries);
+  // A line of small text under the legend, e.g. how the picture was made.
+  void note(const std::string& text);
+
+  // Where a data point lands on the page, in pixels from the top-left corner, for the page as
+  // laid out so far (a title, labels, a colour bar or a legend added later move it).
+  Point to_pixel(Point data) const;
 
   // Writes the page to `path`: PNG for ".png", SVG for ".svg", anything else a DrawError. The
   // file appears whole or not at all (written beside it, then renamed).

@@ -8,7 +8,6 @@ set_property(TARGET SimTKcommon APPEND PROPERTY INTERFACE_COMPILE_OPTIONS -UNDEB
 find_package(fcl CONFIG REQUIRED)
 find_package(ccd CONFIG REQUIRED)
 find_package(Eigen3 CONFIG REQUIRED)
-find_package(PNG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -26,7 +25,6 @@ target_compile_options(arplan_sim_simbody PRIVATE -Wno-array-bounds)
 # benchmarks and C++ hosts, and into the module `rpl` loads on demand (see sim_module.hpp).
 add_library(arplan_sim_objects OBJECT
   arm_chain.cpp
-  bitmap_font.cpp
   collision_scene.cpp
   interruption.cpp
   manipulation.cpp
@@ -35,7 +33,6 @@ add_library(arplan_sim_objects OBJECT
   navigation.cpp
   perception.cpp
   projection.cpp
-  raster_image.cpp
   scenario.cpp
   sim_command.cpp
   sim_world.cpp
@@ -48,13 +45,13 @@ set_target_properties(arplan_sim_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
 target_include_directories(arplan_sim_objects PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(arplan_sim_objects
   PUBLIC Eigen3::Eigen
-  PRIVATE fcl ccd PNG::PNG nlohmann_json::nlohmann_json)
+  PRIVATE fcl ccd nlohmann_json::nlohmann_json arplan_draw)
 set(SIM_OBJECTS $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>)
-set(SIM_SYSTEM_LIBRARIES ${Simbody_LIBRARIES} fcl ccd PNG::PNG Threads::Threads)
+set(SIM_SYSTEM_LIBRARIES ${Simbody_LIBRARIES} fcl ccd Threads::Threads)
 
 add_library(arplan_sim STATIC ${SIM_OBJECTS})
 target_include_directories(arplan_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(arplan_sim PUBLIC arplan_runtime arplan_plans Eigen3::Eigen Threads::Threads
+target_link_libraries(arplan_sim PUBLIC arplan_runtime arplan_plans arplan_draw Eigen3::Eigen Threads::Threads
                       PRIVATE ${SIM_SYSTEM_LIBRARIES})
 
 # Loaded by `rpl` with dlopen the first time a command needs the simulator, so that Simbody's,
@@ -62,6 +59,6 @@ target_link_libraries(arplan_sim PUBLIC arplan_runtime arplan_plans Eigen3::Eige
 # is not linked in: its symbols resolve against the rpl executable, which exports them.
 add_library(arplan_sim_module MODULE sim_module.cpp ${SIM_OBJECTS})
 target_include_directories(arplan_sim_module PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(arplan_sim_module PRIVATE Eigen3::Eigen ${SIM_SYSTEM_LIBRARIES})
+target_link_libraries(arplan_sim_module PRIVATE Eigen3::Eigen arplan_draw ${SIM_SYSTEM_LIBRARIES})
 set_target_properties(arplan_sim_module PROPERTIES
   PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/arplan)

@@ -1,208 +1,206 @@
-// Both renderers share one mapping from world metres to pixels (north up) and one way of
-// drawing furniture, so the heat map and the world picture agree on what a table looks like.
+// Both pictures draw furniture, cups and the robot the same way, so the success map and the
+// world picture agree on what a table looks like.
 #include "sim/map_render.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
-#include "sim/robot_spec.hpp"
+#include <limits>
+#include <string>
 
 namespace arplan::sim {
 
 namespace {
 
-constexpr Rgb kInk{30, 30, 30};
-constexpr Rgb kTable{181, 137, 90};
-constexpr Rgb kObstacle{120, 120, 135};
-constexpr Rgb kCup{250, 250, 250};
-constexpr Rgb kPath{30, 90, 220};
+using draw::Colour;
+using draw::Plot;
+namespace colours = draw::colours;
 
-struct View {
-  double x0, y1;  // world coordinates of the top-left corner of the plot
-  double scale;   // pixels per metre
-  int left, top;  // pixel offset of the plot
+constexpr Colour kWall{0.27, 0.27, 0.31}, kFloor{0.94, 0.92, 0.87}, kObstacle{0.55, 0.55, 0.62},
+    kCup{1, 1, 1}, kPath{0.12, 0.35, 0.86}, kRobot{0.62, 0.75, 0.94}, kInk{0.12, 0.12, 0.12};
 
-  PixelPoint px(Vec2 w) const { return {left + (w.x - x0) * scale, top + (y1 - w.y) * scale}; }
-};
+draw::Point pt(Vec2 v) { return {v.x, v.y}; }
 
-std::vector<PixelPoint> rectangle(const View& v, const Pose2& pose, double sx, double sy) {
-  std::vector<PixelPoint> p;
-  for (auto [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
-    p.push_back(v.px(to_world(pose, {a * sx / 2, b * sy / 2})));
-  }
-  return p;
+std::string format(const char* f, double a, double b) {
+  char s[128];
+  std::snprintf(s, sizeof s, f, a, b);
+  return s;
 }
 
-void furniture(RasterImage& img, const View& v, const WorldSpec& w, double table_alpha) {
+void furniture(Plot& plot, const WorldSpec& w, double alpha) {
   for (const Table& t : w.tables) {
-    const auto r = rectangle(v, t.pose, t.length, t.width);
-    img.fill_polygon(r, kTable, table_alpha);
-    img.outline_polygon(r, kInk, 2);
+    Colour wood = colours::table_wood;
+    wood.a = alpha;
+    plot.rectangle({t.pose.x, t.pose.y}, t.pose.theta, t.length, t.width,
+                   {true, wood, true, {kInk, 1.5}});
   }
   for (const Obstacle& o : w.obstacles) {
-    const auto r = rectangle(v, o.pose, o.size.x, o.size.y);
-    img.fill_polygon(r, kObstacle, 0.8);
-    img.outline_polygon(r, kInk, 1);
+    Colour grey = kObstacle;
+    grey.a = alpha;
+    plot.rectangle({o.pose.x, o.pose.y}, o.pose.theta, o.size.x, o.size.y,
+                   {true, grey, true, {kInk, 1}});
     if (o.kind == ObstacleKind::Chair) {
-      // A chair's back is drawn along its rear edge so its facing can be read.
-      const Vec2 a = to_world(o.pose, {-o.size.x / 2, -o.size.y / 2});
-      const Vec2 b = to_world(o.pose, {-o.size.x / 2, o.size.y / 2});
-      const PixelPoint pa = v.px(a), pb = v.px(b);
-      img.line(pa.x, pa.y, pb.x, pb.y, kInk, 4);
+      // A chair's back along its rear edge shows which way it faces.
+      plot.polyline({pt(to_world(o.pose, {-o.size.x / 2, -o.size.y / 2})),
+                     pt(to_world(o.pose, {-o.size.x / 2, o.size.y / 2}))},
+                    {kInk, 4});
     }
   }
 }
 
-void cup_marker(RasterImage& img, const View& v, Vec2 c, double radius) {
-  const PixelPoint p = v.px(c);
-  const double r = std::max(2.0, radius * v.scale);
-  img.fill_circle(p.x, p.y, r + 1.5, kInk);
-  img.fill_circle(p.x, p.y, r, kCup);
+void cup(Plot& plot, Vec2 at, double radius) {
+  plot.circle(pt(at), radius, {true, kCup, true, {kInk, 1.5}});
 }
 
-// Ticks every `step` metres along the bottom and left of the box [x0, x1] x [y0, y1], drawn
-// `margin` pixels outside it (the world picture has its walls there).
-void axes(RasterImage& img, const View& v, double x0, double x1, double y0, double y1, double step,
-          double margin = 0) {
-  const PixelPoint a = v.px({x0, y0}), b = v.px({x1, y1});
-  if (margin == 0) img.outline_polygon({{a.x, b.y}, {b.x, b.y}, {b.x, a.y}, {a.x, a.y}}, kInk, 1);
-  char label[32];
-  for (long i = std::lround(std::ceil(x0 / step - 1e-9)); i * step <= x1 + 1e-9; ++i) {
-    const PixelPoint p = v.px({i * step, y0});
-    const double y = p.y + margin;
-    img.line(p.x, y, p.x, y + 5, kInk);
-    std::snprintf(label, sizeof label, "%.2f", i * step);
-    img.text(static_cast<int>(p.x) - RasterImage::text_width(label) / 2, static_cast<int>(y) + 8,
-             label, kInk);
+// The base's footprint to scale and an arrow along its heading; only outlined where it stands
+// over a map, so that the cells under it stay visible.
+void robot(Plot& plot, const Pose2& pose, const RobotSpec& spec, bool filled) {
+  plot.circle({pose.x, pose.y}, spec.base_radius, {filled, kRobot, true, {kInk, 1.5, !filled}});
+  plot.arrow({pose.x, pose.y}, pt(to_world(pose, {spec.base_radius * 1.25, 0})), {kInk, 2.5});
+}
+
+void metre_axes(Plot& plot, const std::string& title) {
+  plot.title(title);
+  plot.x_label("x (m)");
+  plot.y_label("y (m)");
+  plot.axes();
+}
+
+// A page wide enough for the legend beside the data, as tall as the data's aspect asks.
+Plot map_page(draw::Range x, draw::Range y, int data_width) {
+  const double aspect = (y.hi - y.lo) / (x.hi - x.lo);
+  const int height = static_cast<int>(std::clamp(data_width * aspect, 250.0, 1400.0)) + 92;
+  return Plot(data_width + 300, height, x, y, true);
+}
+
+// The success cell nearest the middle of all successes: where the picture shows the robot.
+bool typical_success(const SuccessMap& m, Vec2& at) {
+  Vec2 sum{0, 0};
+  int n = 0;
+  for (int iy = 0; iy < m.ny; ++iy) {
+    for (int ix = 0; ix < m.nx; ++ix) {
+      if (m.at(ix, iy) != Reason::None) continue;
+      sum = {sum.x + m.centre(ix, iy).x, sum.y + m.centre(ix, iy).y};
+      ++n;
+    }
   }
-  for (long i = std::lround(std::ceil(y0 / step - 1e-9)); i * step <= y1 + 1e-9; ++i) {
-    const PixelPoint p = v.px({x0, i * step});
-    const double x = p.x - margin;
-    img.line(x - 5, p.y, x, p.y, kInk);
-    std::snprintf(label, sizeof label, "%.2f", i * step);
-    img.text(static_cast<int>(x) - 8 - RasterImage::text_width(label), static_cast<int>(p.y) - 3,
-             label, kInk);
+  if (n == 0) return false;
+  const Vec2 mean{sum.x / n, sum.y / n};
+  double best = std::numeric_limits<double>::infinity();
+  for (int iy = 0; iy < m.ny; ++iy) {
+    for (int ix = 0; ix < m.nx; ++ix) {
+      const Vec2 c = m.centre(ix, iy);
+      const double d = std::hypot(c.x - mean.x, c.y - mean.y);
+      if (m.at(ix, iy) == Reason::None && d < best) {
+        best = d;
+        at = c;
+      }
+    }
   }
+  return true;
 }
 
 }  // namespace
 
-Rgb outcome_colour(Reason r) {
+Colour outcome_colour(Reason r) {
   switch (r) {
     case Reason::None:
-      return {46, 170, 80};
+      return {0.18, 0.67, 0.31};
     case Reason::IkFailure:
-      return {244, 196, 188};
+      return {0.96, 0.77, 0.74};
     case Reason::Collision:
-      return {190, 50, 50};
+      return {0.75, 0.20, 0.20};
     case Reason::MissedObject:
-      return {250, 165, 40};
+      return {0.98, 0.65, 0.16};
     case Reason::Blocked:
-      return {165, 165, 165};
+      return {0.65, 0.65, 0.65};
     case Reason::OutOfBounds:
-      return {225, 225, 225};
+      return {0.88, 0.88, 0.88};
     default:
-      return {150, 90, 190};
+      return {0.59, 0.35, 0.75};
   }
 }
 
-RasterImage render_world(const WorldSpec& w, const Pose2& robot, const std::vector<Vec2>& path,
-                         const RobotSpec& spec) {
+Colour cell_colour(const SuccessMap& map, int ix, int iy) { return outcome_colour(map.at(ix, iy)); }
+
+Plot render_world(const WorldSpec& w, const Pose2& start, const std::vector<Vec2>& path,
+                  const RobotSpec& spec) {
   const Room& room = w.room;
   const double t = room.wall_thickness;
-  const double scale =
-      std::clamp(900.0 / std::max(room.max.x - room.min.x, room.max.y - room.min.y), 20.0, 200.0);
-  const View v{room.min.x - t, room.max.y + t, scale, 80, 40};
-  const int width = static_cast<int>((room.max.x - room.min.x + 2 * t) * scale) + 110;
-  const int height = static_cast<int>((room.max.y - room.min.y + 2 * t) * scale) + 80;
-  RasterImage img(width, height, {255, 255, 255});
-  const PixelPoint o0 = v.px({room.min.x - t, room.max.y + t});
-  const PixelPoint o1 = v.px({room.max.x + t, room.min.y - t});
-  img.fill_rect(static_cast<int>(o0.x), static_cast<int>(o0.y), static_cast<int>(o1.x),
-                static_cast<int>(o1.y), {70, 70, 80});
-  const PixelPoint f0 = v.px({room.min.x, room.max.y}), f1 = v.px({room.max.x, room.min.y});
-  img.fill_rect(static_cast<int>(f0.x), static_cast<int>(f0.y), static_cast<int>(f1.x),
-                static_cast<int>(f1.y), {236, 232, 222});
-  furniture(img, v, w, 1.0);
-  for (const Cup& c : w.cups) cup_marker(img, v, c.position, c.radius);
+  Plot plot = map_page({room.min.x - t - 0.1, room.max.x + t + 0.1},
+                       {room.min.y - t - 0.1, room.max.y + t + 0.1}, 800);
+  metre_axes(plot, "world " + w.name + (path.empty() ? "" : " with a planned path"));
+  plot.rectangle({(room.min.x + room.max.x) / 2, (room.min.y + room.max.y) / 2}, 0,
+                 room.max.x - room.min.x + 2 * t, room.max.y - room.min.y + 2 * t,
+                 {true, kWall, false, {}});
+  plot.rectangle({(room.min.x + room.max.x) / 2, (room.min.y + room.max.y) / 2}, 0,
+                 room.max.x - room.min.x, room.max.y - room.min.y, {true, kFloor, false, {}});
+  furniture(plot, w, 1.0);
+  for (const Cup& c : w.cups) cup(plot, c.position, c.radius);
   for (const Table& tb : w.tables) {
-    const PixelPoint p = v.px({tb.pose.x, tb.pose.y});
-    img.text(static_cast<int>(p.x) - RasterImage::text_width(tb.name) / 2,
-             static_cast<int>(p.y) - 3, tb.name, kInk);
+    plot.text({tb.pose.x, tb.pose.y}, tb.name, 12, kInk, draw::Align::Centre);
   }
   for (const Obstacle& o : w.obstacles) {
-    const PixelPoint p = v.px({o.pose.x, o.pose.y + o.size.y / 2});
-    img.text(static_cast<int>(p.x) - RasterImage::text_width(o.name) / 2,
-             static_cast<int>(p.y) - 12, o.name, kInk);
+    plot.text({o.pose.x, o.pose.y + std::max(o.size.x, o.size.y) / 2 + 0.05}, o.name, 11, kInk,
+              draw::Align::Centre);
   }
-  for (size_t i = 1; i < path.size(); ++i) {
-    const PixelPoint a = v.px(path[i - 1]), b = v.px(path[i]);
-    img.line(a.x, a.y, b.x, b.y, kPath, 3);
+  std::vector<draw::LegendEntry> legend{{"wall", kWall, false},
+                                        {"table", colours::table_wood, false},
+                                        {"obstacle", kObstacle, false},
+                                        {"cup", kCup, false}};
+  if (path.size() >= 2) {
+    std::vector<draw::Point> points;
+    for (const Vec2& p : path) points.push_back(pt(p));
+    plot.polyline(points, {kPath, 3});
+    plot.markers(points, draw::Marker::Dot, kPath, 7);
+    plot.markers({points.back()}, draw::Marker::Star, kPath, 16);
+    legend.push_back({"planned path", kPath});
   }
-  for (const Vec2& p : path) {
-    const PixelPoint q = v.px(p);
-    img.fill_circle(q.x, q.y, 4, kPath);
-  }
-  const PixelPoint rp = v.px({robot.x, robot.y});
-  img.fill_circle(rp.x, rp.y, spec.base_radius * scale, {60, 60, 60});
-  img.fill_circle(rp.x, rp.y, spec.base_radius * scale - 2, {200, 215, 240});
-  const PixelPoint nose = v.px(to_world(robot, {spec.base_radius, 0}));
-  img.line(rp.x, rp.y, nose.x, nose.y, kInk, 3);
-  axes(img, v, room.min.x, room.max.x, room.min.y, room.max.y, 1.0, t * scale);
-  img.text(60, 12, "world " + w.name + (path.empty() ? "" : " with planned path"), kInk, 2);
-  return img;
+  robot(plot, start, spec, true);
+  legend.push_back({"robot at its start", kRobot, false});
+  plot.legend(legend);
+  plot.note(format("start (%.2f, %.2f)", start.x, start.y));
+  plot.note("robot " + std::to_string(std::lround(spec.base_radius * 200)) + " cm across");
+  if (!path.empty()) plot.note("path: " + std::to_string(path.size()) + " waypoints");
+  return plot;
 }
 
-RasterImage render_success_map(const WorldSpec& w, const SuccessMap& m) {
-  const double cell_px = 8;
-  const double scale = cell_px / m.cell;
+Plot render_success_map(const WorldSpec& w, const SuccessMap& m, const RobotSpec& spec) {
   const double x0 = m.origin.x - m.cell / 2, y0 = m.origin.y - m.cell / 2;
-  const double x1 = x0 + m.nx * m.cell, y1 = y0 + m.ny * m.cell;
-  const View v{x0, y1, scale, 70, 50};
-  const int plot_w = static_cast<int>(m.nx * cell_px), plot_h = static_cast<int>(m.ny * cell_px);
-  RasterImage img(plot_w + 70 + 230, plot_h + 50 + 50);
+  Plot plot = map_page({x0, x0 + m.nx * m.cell}, {y0, y0 + m.ny * m.cell}, 600);
+  metre_axes(
+      plot, format("success map: cup (%.2f, %.2f), ", m.cup.x, m.cup.y) + arm_name(m.arm) + " arm");
+  std::vector<Colour> cells;
+  cells.reserve(m.outcome.size());
   for (int iy = 0; iy < m.ny; ++iy) {
-    for (int ix = 0; ix < m.nx; ++ix) {
-      const PixelPoint p = v.px({x0 + ix * m.cell, y0 + (iy + 1) * m.cell});
-      img.fill_rect(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)),
-                    static_cast<int>(std::lround(p.x + cell_px)),
-                    static_cast<int>(std::lround(p.y + cell_px)), outcome_colour(m.at(ix, iy)));
-    }
+    for (int ix = 0; ix < m.nx; ++ix) cells.push_back(cell_colour(m, ix, iy));
   }
-  // Furniture is drawn translucent over the cells so the blocked cells under it stay visible.
-  furniture(img, v, w, 0.35);
-  img.fill_rect(0, 0, v.left, img.height(), {255, 255, 255});
-  img.fill_rect(v.left + plot_w + 1, 0, img.width(), img.height(), {255, 255, 255});
-  img.fill_rect(0, 0, img.width(), v.top, {255, 255, 255});
-  img.fill_rect(0, v.top + plot_h + 1, img.width(), img.height(), {255, 255, 255});
-  cup_marker(img, v, m.cup, 0.04);
-  axes(img, v, x0, x1, y0, y1, 0.25);
-
-  char title[160];
-  std::snprintf(title, sizeof title, "success map: cup (%.2f, %.2f), %s arm", m.cup.x, m.cup.y,
-                arm_name(m.arm));
-  img.text(v.left, 14, title, kInk, 2);
-  int lx = v.left + plot_w + 20, ly = v.top + 4;
-  const Reason shown[] = {Reason::None,         Reason::IkFailure, Reason::Collision,
-                          Reason::MissedObject, Reason::Blocked,   Reason::OutOfBounds};
-  for (Reason r : shown) {
-    const int n = static_cast<int>(std::count(m.outcome.begin(), m.outcome.end(), r));
-    img.fill_rect(lx, ly, lx + 16, ly + 16, outcome_colour(r));
-    char label[64];
-    std::snprintf(label, sizeof label, "%s %d", r == Reason::None ? "success" : reason_name(r), n);
-    img.text(lx + 24, ly + 4, label, kInk);
-    ly += 24;
+  plot.cells(pt(m.origin), m.cell, m.nx, m.ny, cells);
+  // Translucent, so that the cells under the furniture stay visible.
+  furniture(plot, w, 0.35);
+  for (const Cup& c : w.cups) cup(plot, c.position, c.radius);
+  cup(plot, m.cup, 0.04);
+  std::vector<draw::LegendEntry> legend;
+  for (Reason r : {Reason::None, Reason::IkFailure, Reason::Collision, Reason::MissedObject,
+                   Reason::Blocked, Reason::NoPath, Reason::OutOfBounds}) {
+    const auto n = std::count(m.outcome.begin(), m.outcome.end(), r);
+    if (n == 0 && r != Reason::None) continue;
+    legend.push_back(
+        {std::string(r == Reason::None ? "success" : reason_name(r)) + "  " + std::to_string(n),
+         outcome_colour(r), false});
   }
-  ly += 10;
-  char info[96];
-  std::snprintf(info, sizeof info, "cell %.1f cm", m.cell * 100);
-  img.text(lx, ly, info, kInk);
-  std::snprintf(info, sizeof info, "%d cells, %d threads", m.nx * m.ny, m.threads);
-  img.text(lx, ly + 14, info, kInk);
-  img.text(lx, ly + 28, "robot faces table edge", kInk);
-  img.text(lx, ly + 42, "axes in metres", kInk);
-  return img;
+  legend.push_back({"table", colours::table_wood, false});
+  Vec2 at;
+  if (typical_success(m, at)) {
+    const Table* table = nearest_table(w, at);
+    robot(plot, {at.x, at.y, table ? heading_facing_table(*table, at) : 0.0}, spec, false);
+    legend.push_back({"robot at a success", kInk});
+  }
+  plot.legend(legend);
+  plot.note(format("cell %.1f cm, %.0f cells", m.cell * 100, m.nx * m.ny));
+  plot.note(format("%.0f threads, %.2f s", m.threads, m.seconds));
+  plot.note("the robot faces the table edge");
+  return plot;
 }
 
 }  // namespace arplan::sim

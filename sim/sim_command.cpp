@@ -14,6 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "plans/trace_io.hpp"
 #include "sim/map_render.hpp"
 #include "sim/navigation.hpp"
 #include "sim/scenario.hpp"
@@ -220,9 +221,10 @@ int sweep(const std::vector<std::string>& args, std::ostream& out, std::ostream&
   SweepProgress progress;
   if (tty) progress = [&err](int done, int total) { progress_bar(err, done, total); };
   const SuccessMap map = sweep_success_map(world, rq, progress);
-  std::string error;
-  if (!render_success_map(world, map).write_png(png, error)) {
-    err << "sim sweep: " << error << "\n";
+  try {
+    render_success_map(world, map).save(png);
+  } catch (const draw::DrawError& e) {
+    err << "sim sweep: " << e.what() << "\n";
     return 1;
   }
   nlohmann::json j = {{"cells", map.nx * map.ny},
@@ -233,8 +235,10 @@ int sweep(const std::vector<std::string>& args, std::ostream& out, std::ostream&
                       {"arm", arm_name(rq.arm)},
                       {"cup", {rq.cup.x, rq.cup.y}}};
   if (f.count("--csv")) {
-    if (!write_file_atomically(f.at("--csv"), success_map_csv(map), error)) {
-      err << "sim sweep: " << error << "\n";
+    try {
+      plans::write_file_atomically(f.at("--csv"), success_map_csv(map));
+    } catch (const plans::TraceFileError& e) {
+      err << "sim sweep: " << e.what() << "\n";
       return 1;
     }
     j["csv"] = f.at("--csv");
@@ -267,9 +271,10 @@ int render(const std::vector<std::string>& args, std::ostream& out, std::ostream
           << "): " << reason_name(plan.reason) << "\n";
     }
   }
-  std::string error;
-  if (!render_world(world, world.robot_start, path).write_png(png, error)) {
-    err << "sim render: " << error << "\n";
+  try {
+    render_world(world, world.robot_start, path).save(png);
+  } catch (const draw::DrawError& e) {
+    err << "sim render: " << e.what() << "\n";
     return 1;
   }
   out << j.dump() << "\n";

@@ -10,11 +10,13 @@ add_executable(sim_tests
   perception_test.cpp
   scenario_test.cpp
   sweep_test.cpp
+  map_render_test.cpp
   sim_command_test.cpp
   projection_test.cpp
   interruption_test.cpp
   projection_interruption_test.cpp
 )
-target_link_libraries(sim_tests PRIVATE arplan_sim GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(sim_tests PRIVATE arplan_sim PkgConfig::CAIRO GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

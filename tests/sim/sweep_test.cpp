@@ -1,5 +1,5 @@
-// The sweep: parallel runs give the same map as a sequential one, and its CSV and PNG outputs
-// are complete files or none.
+// The sweep: parallel runs give the same map as a sequential one, and its CSV lists every cell
+// (its pictures are tested in map_render_test.cpp).
 #include "sim/sweep.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 
-#include "sim/map_render.hpp"
 #include "sim_test_worlds.hpp"
 
 namespace arplan::sim {
@@ -84,48 +83,6 @@ TEST(Sweep, BadRequestsAreRefused) {
   rq = noisy_request(1);
   rq.cup_name = "teapot";
   EXPECT_THROW(sweep_success_map(w, rq), std::invalid_argument);
-}
-
-TEST(Pictures, PngFilesAreWrittenWholeOrNotAtAll) {
-  const auto dir = std::filesystem::temp_directory_path() / "arplan-sim-test";
-  std::filesystem::create_directories(dir);
-  const WorldSpec w = testing::one_table_room();
-  const SuccessMap m = sweep_success_map(w, noisy_request(2));
-  const RasterImage img = render_success_map(w, m);
-  // The table is drawn to scale: its front edge runs through the map at y = 0.
-  EXPECT_GT(img.width(), 40 * 8);
-  std::string error;
-  const std::string png = (dir / "map.png").string();
-  ASSERT_TRUE(img.write_png(png, error)) << error;
-  std::ifstream in(png, std::ios::binary);
-  char sig[8];
-  in.read(sig, 8);
-  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
-  EXPECT_FALSE(img.write_png("/nonexistent-dir/map.png", error));
-  EXPECT_NE(error.find("cannot write"), std::string::npos);
-  EXPECT_FALSE(std::filesystem::exists("/nonexistent-dir/map.png"));
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
-  }
-  std::filesystem::remove_all(dir);
-}
-
-TEST(Pictures, TheSuccessColourShowsWhereTheRobotCanGrasp) {
-  const WorldSpec w = testing::one_table_room();
-  const SuccessMap m = sweep_success_map(w, noisy_request(2));
-  const RasterImage img = render_world(w, w.robot_start, {{0, -1.2}, {0.5, -0.5}});
-  EXPECT_GT(img.width(), 100);
-  // A rendered success cell carries the success colour.
-  const RasterImage map = render_success_map(w, m);
-  const Rgb ok = outcome_colour(Reason::None);
-  int green = 0;
-  for (int y = 0; y < map.height(); ++y) {
-    for (int x = 0; x < map.width(); ++x) {
-      const Rgb p = map.at(x, y);
-      green += p.r == ok.r && p.g == ok.g && p.b == ok.b;
-    }
-  }
-  EXPECT_GT(green, m.successes() * 8 * 8 / 2);
 }
 
 }  // namespace

@@ -1,0 +1,124 @@
+// The simulator's pictures, drawn through draw::Plot and read back with Cairo: each success
+// cell in the success colour, the world's floor and walls where the room has them, and files
+// written whole or not at all.
+#include "sim/map_render.hpp"
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "sim_test_worlds.hpp"
+
+namespace arplan::sim {
+namespace {
+
+namespace fs = std::filesystem;
+
+SweepRequest small_request() {
+  SweepRequest rq;
+  rq.cup = {0, 0.1};
+  rq.arm = Arm::Left;
+  rq.half_extent = 0.5;
+  rq.seed = 77;
+  rq.threads = 2;
+  return rq;
+}
+
+// Reads a PNG back; `at` gives one pixel's colour in 0..255.
+class Png {
+ public:
+  explicit Png(const std::string& path) : s_(cairo_image_surface_create_from_png(path.c_str())) {}
+  ~Png() { cairo_surface_destroy(s_); }
+  bool ok() const { return cairo_surface_status(s_) == CAIRO_STATUS_SUCCESS; }
+  int width() const { return cairo_image_surface_get_width(s_); }
+  bool is(draw::Point p, draw::Colour c) const {
+    const unsigned char* row = cairo_image_surface_get_data(s_) +
+                               static_cast<int>(p.y) * cairo_image_surface_get_stride(s_);
+    const uint32_t v = reinterpret_cast<const uint32_t*>(row)[static_cast<int>(p.x)];
+    return std::abs(static_cast<int>(v >> 16 & 255) - c.r * 255) <= 2 &&
+           std::abs(static_cast<int>(v >> 8 & 255) - c.g * 255) <= 2 &&
+           std::abs(static_cast<int>(v & 255) - c.b * 255) <= 2;
+  }
+
+ private:
+  cairo_surface_t* s_;
+};
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / "arplan-map-render-test";
+  TempDir() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+TEST(Pictures, EachSuccessCellShowsTheSuccessColour) {
+  TempDir dir;
+  const WorldSpec w = testing::one_table_room();
+  const SuccessMap m = sweep_success_map(w, small_request());
+  ASSERT_GT(m.successes(), 10);
+  const draw::Plot plot = render_success_map(w, m);
+  const std::string png = (dir.path / "map.png").string();
+  plot.save(png);
+  const Png img(png);
+  ASSERT_TRUE(img.ok());
+  const draw::Colour ok = outcome_colour(Reason::None);
+  int shown = 0, wrong = 0;
+  for (int iy = 0; iy < m.ny; ++iy) {
+    for (int ix = 0; ix < m.nx; ++ix) {
+      const Vec2 c = m.centre(ix, iy);
+      const bool green = img.is(plot.to_pixel({c.x, c.y}), ok);
+      if (m.at(ix, iy) == Reason::None) {
+        shown += green;
+      } else {
+        wrong += green;
+      }
+    }
+  }
+  // The robot's translucent footprint covers a few of the successes.
+  EXPECT_GT(shown, m.successes() * 3 / 4);
+  EXPECT_EQ(wrong, 0);
+}
+
+TEST(Pictures, CellColourIsTheOutcomesColour) {
+  const WorldSpec w = testing::one_table_room();
+  const SuccessMap m = sweep_success_map(w, small_request());
+  for (int i = 0; i < m.nx; ++i) {
+    const draw::Colour c = cell_colour(m, i, i), want = outcome_colour(m.at(i, i));
+    EXPECT_EQ(c.r, want.r);
+    EXPECT_EQ(c.g, want.g);
+    EXPECT_EQ(c.b, want.b);
+  }
+  EXPECT_NE(outcome_colour(Reason::None).g, outcome_colour(Reason::Collision).g);
+}
+
+TEST(Pictures, TheWorldShowsFloorWallsTablesAndTheRobot) {
+  TempDir dir;
+  const WorldSpec w = testing::one_table_room();
+  const draw::Plot plot = render_world(w, w.robot_start, {{0, -1.2}, {1.0, -1.0}, {1.2, -0.5}});
+  const std::string png = (dir.path / "world.png").string();
+  plot.save(png);
+  const Png img(png);
+  ASSERT_TRUE(img.ok());
+  EXPECT_TRUE(img.is(plot.to_pixel({-1.5, 1.5}), {0.94, 0.92, 0.87})) << "the floor";
+  EXPECT_TRUE(img.is(plot.to_pixel({-2.05, 0}), {0.27, 0.27, 0.31})) << "the west wall";
+  EXPECT_TRUE(img.is(plot.to_pixel({-0.6, 0.6}), draw::colours::table_wood)) << "the table";
+  EXPECT_FALSE(img.is(plot.to_pixel({0, -1.2 - 0.1}), {0.94, 0.92, 0.87})) << "the robot";
+}
+
+TEST(Pictures, AreWrittenWholeOrNotAtAll) {
+  TempDir dir;
+  const WorldSpec w = testing::one_table_room();
+  const draw::Plot plot = render_world(w, w.robot_start);
+  plot.save((dir.path / "world.svg").string());
+  EXPECT_THROW(plot.save("/nonexistent-dir/world.png"), draw::DrawError);
+  EXPECT_THROW(plot.save((dir.path / "world.bmp").string()), draw::DrawError);
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir.path)) names.push_back(e.path().filename());
+  EXPECT_EQ(names, std::vector<std::string>{"world.svg"});
+}
+
+}  // namespace
+}  // namespace arplan::sim
