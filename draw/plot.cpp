@@ -177,6 +177,9 @@ struct Plot::Impl {
   std::vector<std::string> notes;
 
   double side_panel_width() const;
+  double side_panel_height() const {
+    return (legend.empty() ? 0 : 22.0 * legend.size() + 14) + 16.0 * notes.size() + 8;
+  }
   Frame frame() const {
     PageParts p = parts;
     p.side_panel = side_panel_width();
@@ -364,6 +367,17 @@ Plot& Plot::operator=(Plot&& other) noexcept {
 
 int Plot::width() const { return impl_->parts.width; }
 int Plot::height() const { return impl_->parts.height; }
+
+void Plot::fit_height() {
+  PageParts& p = impl_->parts;
+  if (!p.equal_aspect) return;
+  const Frame f = impl_->frame();
+  const double margins = p.height - (f.bottom - f.top);
+  const double across = (f.right - f.left) / (p.x.hi - p.x.lo);
+  const double fitted =
+      std::max(margins + (p.y.hi - p.y.lo) * across, f.top + impl_->side_panel_height());
+  p.height = static_cast<int>(std::clamp(std::ceil(fitted), 16.0, double(kMaxPage)));
+}
 
 void Plot::title(const std::string& text) {
   impl_->title = text;

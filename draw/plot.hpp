@@ -88,6 +88,10 @@ class Plot {
 
   int width() const;
   int height() const;
+  // With equal aspect, sets the page's height so that the data range fills the data rectangle
+  // with no room to spare across (tall enough for the legend too); call it once the title,
+  // labels, colour bar and legend are set.
+  void fit_height();
 
   void title(const std::string& text);
   void x_label(const std::string& text);

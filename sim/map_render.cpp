@@ -162,6 +162,7 @@ Plot render_world(const WorldSpec& w, const Pose2& start, const std::vector<Vec2
   plot.note(format("start (%.2f, %.2f)", start.x, start.y));
   plot.note("robot " + std::to_string(std::lround(spec.base_radius * 200)) + " cm across");
   if (!path.empty()) plot.note("path: " + std::to_string(path.size()) + " waypoints");
+  plot.fit_height();
   return plot;
 }
 
@@ -200,6 +201,7 @@ Plot render_success_map(const WorldSpec& w, const SuccessMap& m, const RobotSpec
   plot.note(format("cell %.1f cm, %.0f cells", m.cell * 100, m.nx * m.ny));
   plot.note(format("%.0f threads, %.2f s", m.threads, m.seconds));
   plot.note("the robot faces the table edge");
+  plot.fit_height();
   return plot;
 }
 

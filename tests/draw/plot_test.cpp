@@ -149,6 +149,24 @@ TEST(Png, EqualAspectKeepsAMetreAsLongAcrossAsUp) {
   EXPECT_GT(x.x - o.x, 100);
 }
 
+TEST(Png, FitHeightLeavesNoRoomToSpareAroundAnEqualAspectMap) {
+  Plot p(600, 2000, {0, 2}, {0, 1}, true);
+  p.title("map");
+  p.axes();
+  p.fit_height();
+  EXPECT_LT(p.height(), 500);
+  EXPECT_LT(p.to_pixel({0, 1}).y, 40);
+  EXPECT_GT(p.to_pixel({0, 0}).y, p.height() - 40);
+  EXPECT_NEAR(p.to_pixel({2, 0}).x - p.to_pixel({0, 0}).x,
+              2 * (p.to_pixel({0, 0}).y - p.to_pixel({0, 1}).y), 1);
+  // Never shorter than the legend beside it.
+  Plot q(600, 400, {0, 10}, {0, 0.1}, true);
+  std::vector<LegendEntry> many(12, {"entry", colours::red});
+  q.legend(many);
+  q.fit_height();
+  EXPECT_GT(q.height(), 12 * 22);
+}
+
 TEST(Png, TitlesAndLegendsMakeRoomBesideTheData) {
   Plot p(600, 400, {0, 1}, {0, 1});
   const Point before = p.to_pixel({1, 1});
