@@ -45,8 +45,11 @@ class Png {
   cairo_surface_t* s_;
 };
 
+// One directory per test, since ctest runs the tests of one executable side by side.
 struct TempDir {
-  fs::path path = fs::temp_directory_path() / "arplan-map-render-test";
+  fs::path path = fs::temp_directory_path() /
+                  ("arplan-map-render-" +
+                   std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
   TempDir() {
     fs::remove_all(path);
     fs::create_directories(path);
