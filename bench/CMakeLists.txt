@@ -1,4 +1,5 @@
 # Benchmark programs built with the project (the script-driven ones need only rpl).
+add_subdirectory(learning)
 if(ARPLAN_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(plans)
