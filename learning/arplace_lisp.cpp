@@ -95,11 +95,12 @@ ObjectBelief belief_from(Ctx& cx, Value position, Value covariance, const char* 
   return b;
 }
 
-// GSM files by path, read again only when the file changes.
-const Gsm& gsm_file(Ctx& cx, const std::string& path, Arm arm, const char* who) {
+// GSM files by path, read again only when the file changes. Shared, so that a query still
+// answering (a Prolog predicate's lazy answers) keeps the model it started with.
+std::shared_ptr<const Gsm> gsm_file(Ctx& cx, const std::string& path, Arm arm, const char* who) {
   struct Cached {
     timespec modified{};
-    std::unique_ptr<Gsm> gsm;
+    std::shared_ptr<const Gsm> gsm;
   };
   static std::map<std::string, Cached> cache;
   // Only the shipped models, compiled in, are open to sandboxed code.
@@ -111,14 +112,15 @@ const Gsm& gsm_file(Ctx& cx, const std::string& path, Arm arm, const char* who) 
   if (!c.gsm || c.modified.tv_sec != st.st_mtim.tv_sec ||
       c.modified.tv_nsec != st.st_mtim.tv_nsec) {
     c.gsm.reset();
-    auto gsm = with_lisp_errors(cx, who, [&] { return std::make_unique<Gsm>(read_gsm(path)); });
+    auto gsm =
+        with_lisp_errors(cx, who, [&] { return std::make_shared<const Gsm>(read_gsm(path)); });
     c.gsm = std::move(gsm);
     c.modified = st.st_mtim;
   }
   if (c.gsm->arm != arm)
     simple_error(cx, std::string(who) + ": " + path + " is a GSM for the " + arm_name(c.gsm->arm) +
                          " arm, given for the " + arm_name(arm) + " arm");
-  return *c.gsm;
+  return c.gsm;
 }
 
 // (%arplace POSITION COVARIANCE ARM OPTIONS): the map for one object.
@@ -273,8 +275,9 @@ PlaceQuery place_query_from_options(Ctx& cx, Value options, const char* who) {
     Value path = getf(models, arm_name(arm));
     if (path.is_nil()) continue;
     if (!path.is(Type::String)) bad(cx, who, path, "a GSM file name (a string)");
-    (arm == Arm::Left ? q.models.left : q.models.right) =
-        &gsm_file(cx, path.as<String>()->data, arm, who);
+    std::shared_ptr<const Gsm> gsm = gsm_file(cx, path.as<String>()->data, arm, who);
+    (arm == Arm::Left ? q.models.left : q.models.right) = gsm.get();
+    q.keep_alive.push_back(std::move(gsm));
   }
   Value samples = getf(options, "samples");
   if (!samples.is_fixnum() || samples.as_fixnum() < 1 || samples.as_fixnum() > 1'000'000)

@@ -4,6 +4,7 @@
 // known tables, so the callers need no GSM frames; errors are ArplaceError naming the input.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@ struct PlaceQuery {
   int samples = 100;
   uint64_t seed = 1;
   bool allow_extrapolation = false;
+  std::vector<std::shared_ptr<const void>> keep_alive;  // owners of `models`, if any
 };
 
 // The map for grasping `object` with `arm`, or with the arm whose map has the larger maximum
