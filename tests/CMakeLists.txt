@@ -1,5 +1,5 @@
 # Tests mirror the layers. Each subfolder registers its own executables with ctest.
-set(test_dirs layering runtime embedding stdlib reader prolog plans sandbox cli install conformance)
+set(test_dirs layering runtime embedding stdlib reader prolog plans sandbox cli install conformance learning)
 if(ARPLAN_BUILD_SIM)
   list(APPEND test_dirs sim golden)
 endif()
