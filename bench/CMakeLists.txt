@@ -2,4 +2,5 @@
 if(ARPLAN_BUILD_SIM)
   add_subdirectory(sim)
   add_subdirectory(plans)
+  add_subdirectory(learn)
 endif()

@@ -22,6 +22,7 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
        rpl trace TRACE.jsonl 'QUERY'
        rpl test DIR [--update]
        rpl sim scenario|sweep|render ...
+       rpl learn --world W --arm left|right --out FILE ...
 
   FILE.rpl            load and run a file of Lisp forms
   -e EXPR             evaluate EXPR and print its value
@@ -30,6 +31,7 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
   trace ...           answer a Prolog query over a saved execution trace
   test ...            golden-trace regression tests over a directory of plans
   sim ...             the simulator on its own (rpl sim --help)
+  learn ...           learn a GSM from simulated experience (rpl learn --help)
 
 options:
   --max-steps N       stop with an error after N function calls and loop iterations
@@ -72,11 +74,22 @@ int run_sim(int argc, char** argv) {
   return sim->run_command(std::vector<std::string>(argv + 2, argv + argc), std::cout, std::cerr);
 }
 
+int run_learn(int argc, char** argv) {
+  std::string error;
+  const arplan::learning::LearnModule* learn = arplan::cli::load_learn_module(error);
+  if (!learn) {
+    std::cerr << "rpl: " << error << "\n";
+    return 1;
+  }
+  return learn->run_command(std::vector<std::string>(argv + 2, argv + argc), std::cout, std::cerr);
+}
+
 int run(int argc, char** argv) {
   if (argc > 1) {
     const std::string command = argv[1];
     const std::vector<std::string> rest(argv + 2, argv + argc);
     if (command == "sim") return run_sim(argc, argv);
+    if (command == "learn") return run_learn(argc, argv);
     if (command == "run") return arplan::cli::run_command(rest);
     if (command == "trace") return arplan::cli::trace_command(rest);
     if (command == "test") return arplan::cli::golden_test_command(rest);

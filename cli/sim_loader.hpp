@@ -1,14 +1,19 @@
-// Finds and loads the simulator module (sim/sim_module.hpp) the first time rpl needs it.
+// Finds and loads rpl's on-demand modules the first time a command needs them: the simulator
+// (sim/sim_module.hpp) and offline learning (learning/learn_module.hpp), each of which carries
+// Simbody and FCL, so that no other command pays for loading them.
 #pragma once
 
 #include <string>
 
+#include "learning/learn_module.hpp"
 #include "sim/sim_module.hpp"
 
 namespace arplan::cli {
 
 // The loaded module, or null with `error` saying why (not built, not found, wrong version).
-// The module is looked for in $ARPLAN_SIM_MODULE, else in ../lib/arplan/ beside the program.
+// The simulator module is looked for in $ARPLAN_SIM_MODULE, else in ../lib/arplan/ beside the
+// program; the learning module in $ARPLAN_LEARN_MODULE, else in the same folder.
 const sim::SimModule* load_sim_module(std::string& error);
+const learning::LearnModule* load_learn_module(std::string& error);
 
 }  // namespace arplan::cli

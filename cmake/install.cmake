@@ -39,7 +39,7 @@ endforeach()
 
 install(TARGETS rpl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(ARPLAN_BUILD_SIM)
-  install(TARGETS arplan_sim_module LIBRARY DESTINATION lib/arplan)
+  install(TARGETS arplan_sim_module arplan_learn_module LIBRARY DESTINATION lib/arplan)
 endif()
 
 install(EXPORT arplanTargets NAMESPACE arplan:: DESTINATION ${ARPLAN_INSTALL_CMAKEDIR})

@@ -9,6 +9,7 @@ if(ARPLAN_BUILD_SIM)
   add_library(arplan_learning_fit OBJECT
     experience.cpp
     gsm_learning.cpp
+    learning_report.cpp
     marching_squares.cpp
     point_distribution_model.cpp
     svm_classifier.cpp
@@ -17,7 +18,7 @@ if(ARPLAN_BUILD_SIM)
   target_include_directories(arplan_learning_fit PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBSVM_INCLUDE})
   target_link_libraries(arplan_learning_fit PUBLIC Eigen3::Eigen)
 
-  # Collecting episodes and the `rpl learn` front end, which need the simulator.
+  # Collecting episodes, which needs the simulator.
   add_library(arplan_learning_collect OBJECT episodes.cpp)
   set_target_properties(arplan_learning_collect PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_include_directories(arplan_learning_collect PUBLIC ${PROJECT_SOURCE_DIR})
@@ -28,4 +29,20 @@ if(ARPLAN_BUILD_SIM)
   add_library(arplan_learning_offline STATIC ${LEARNING_OFFLINE_OBJECTS})
   target_include_directories(arplan_learning_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   target_link_libraries(arplan_learning_offline PUBLIC arplan_sim Eigen3::Eigen ${LIBSVM_LIBRARY})
+
+  # Loaded by `rpl learn` with dlopen (learn_module.hpp): the simulator's objects, the offline
+  # half's and the GSM file code in one module, so rpl's start-up loads none of them. As with the
+  # simulator module, the runtime's symbols resolve against the rpl executable.
+  find_package(Simbody CONFIG REQUIRED)
+  find_package(fcl CONFIG REQUIRED)
+  find_package(ccd CONFIG REQUIRED)
+  find_package(PNG REQUIRED)
+  find_package(Threads REQUIRED)
+  add_library(arplan_learn_module MODULE learn_module.cpp learn_command.cpp ${LEARNING_OFFLINE_OBJECTS}
+              $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>)
+  target_include_directories(arplan_learn_module PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(arplan_learn_module PRIVATE arplan_arplace Eigen3::Eigen ${LIBSVM_LIBRARY}
+                        ${Simbody_LIBRARIES} fcl ccd PNG::PNG Threads::Threads)
+  set_target_properties(arplan_learn_module PROPERTIES
+    PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/arplan)
 endif()

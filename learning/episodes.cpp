@@ -75,8 +75,9 @@ TrainingSetup training_setup(const sim::WorldSpec& world, const std::string& nam
   TrainingSetup s;
   s.world = world.name;
   s.position_set = set->name;
-  s.table = {table->name, {table->pose.x, table->pose.y}, table->pose.theta,
-             table->length, table->width, table->height};
+  s.table = {table->name,       {table->pose.x, table->pose.y},
+             table->pose.theta, table->length,
+             table->width,      table->height};
   for (const sim::Vec2& p : set->positions) s.cups.emplace_back(p.x, p.y);
   s.frame = nearest_edge(*table, s.cups.front());
   for (size_t i = 1; i < s.cups.size(); ++i) {
@@ -110,7 +111,8 @@ ExperienceSet collect_experience(const sim::WorldSpec& world, const TrainingSetu
   threads = std::clamp(threads, 1, std::min(256, total));
   std::vector<std::unique_ptr<sim::ScenarioRunner>> runners;
   try {
-    for (int t = 0; t < threads; ++t) runners.push_back(std::make_unique<sim::ScenarioRunner>(world));
+    for (int t = 0; t < threads; ++t)
+      runners.push_back(std::make_unique<sim::ScenarioRunner>(world));
   } catch (const std::invalid_argument& e) {
     throw LearnError("world '" + world.name + "': " + e.what());
   }

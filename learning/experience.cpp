@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -22,13 +21,21 @@ std::string experience_csv(const ExperienceSet& set) {
   out += "# seed " + std::to_string(set.seed) + "\n";
   out += kExperienceColumns;
   out += '\n';
-  char line[256];
+  // Shortest round-trip numbers, so a model re-learned from the file is the one learned.
+  auto number = [&out](double v) {
+    char text[32];
+    const auto [end, ec] = std::to_chars(text, text + sizeof text, v);
+    out.append(text, end);
+    out += ',';
+  };
   for (const Episode& e : set.episodes) {
-    std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n", e.position,
-                  e.cup_world.x(), e.cup_world.y(), e.robot_world.x(), e.robot_world.y(),
-                  e.cup_edge.x(), e.cup_edge.y(), e.robot_edge.x(), e.robot_edge.y(),
-                  e.success ? 1 : 0);
-    out += line;
+    out += std::to_string(e.position);
+    out += ',';
+    for (const Eigen::Vector2d* p : {&e.cup_world, &e.robot_world, &e.cup_edge, &e.robot_edge}) {
+      number(p->x());
+      number(p->y());
+    }
+    out += e.success ? "1\n" : "0\n";
   }
   return out;
 }

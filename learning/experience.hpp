@@ -24,14 +24,14 @@ struct LearnError : std::runtime_error {
 };
 
 struct Episode {
-  int position = 0;          // index into the training cup positions
+  int position = 0;                                    // index into the training cup positions
   Eigen::Vector2d cup_world{0, 0}, robot_world{0, 0};  // the robot's position is the goal
   Eigen::Vector2d cup_edge{0, 0}, robot_edge{0, 0};    // the same in the table-edge frame
   bool success = false;
 };
 
 struct ExperienceSet {
-  std::string world;         // the world's name
+  std::string world;  // the world's name
   Arm arm = Arm::Left;
   uint64_t seed = 0;
   std::vector<Episode> episodes;  // grouped by position, in episode order

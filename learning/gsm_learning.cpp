@@ -43,8 +43,8 @@ void classify(PositionModel& m, const GsmLearningOptions& o, std::vector<std::st
                      (m.success.front() ? "succeeded" : "failed") +
                      ", so there is no boundary to learn; widen the goal region or add episodes");
   }
-  const std::vector<bool> test = held_out(m.robots.size(), o.test_fraction,
-                                          o.split_seed * 1000003 + m.position);
+  const std::vector<bool> test =
+      held_out(m.robots.size(), o.test_fraction, o.split_seed * 1000003 + m.position);
   std::vector<Eigen::Vector2d> train_x, test_x;
   std::vector<bool> train_y, test_y;
   for (size_t i = 0; i < m.robots.size(); ++i) {
@@ -107,8 +107,7 @@ void classify(PositionModel& m, const GsmLearningOptions& o, std::vector<std::st
     const int successes = static_cast<int>(std::count(m.success.begin(), m.success.end(), true));
     notes.push_back(position_name(m) + ": the success region has " +
                     std::to_string(regions.size()) + " contours; kept the one enclosing " +
-                    std::to_string(best_count) + " of " + std::to_string(successes) +
-                    " successes");
+                    std::to_string(best_count) + " of " + std::to_string(successes) + " successes");
   }
   m.boundary = std::move(regions[best]);
   m.points = resample_closed(m.boundary.points, kBoundaryPoints);
@@ -145,7 +144,8 @@ GsmLearning learn_gsm(const ExperienceSet& experience, const GsmLearningOptions&
     m.success.push_back(e.success);
   }
   for (PositionModel& m : out.positions) {
-    if (m.robots.empty()) throw LearnError("position " + std::to_string(m.position) + " has no episodes");
+    if (m.robots.empty())
+      throw LearnError("position " + std::to_string(m.position) + " has no episodes");
     classify(m, o, stats.notes);
   }
 

@@ -20,11 +20,11 @@ struct GsmLearningOptions {
   std::string world, position_set, robot = "b21r";
   TableGeometry table;  // the training table: its height and edge make the GSM's frame
   SvmParameters svm;
-  double grid_cell = 0.01;     // the decision value is sampled this finely for the contour
-  double grid_margin = 0.05;   // beyond the episodes' base positions
+  double grid_cell = 0.01;    // the decision value is sampled this finely for the contour
+  double grid_margin = 0.05;  // beyond the episodes' base positions
   double test_fraction = 0.33;
-  uint64_t split_seed = 1;     // which episodes are held out for the test error
-  double energy = 0.95;        // the PDM keeps the fewest modes holding this share
+  uint64_t split_seed = 1;  // which episodes are held out for the test error
+  double energy = 0.95;     // the PDM keeps the fewest modes holding this share
 };
 
 // One training position, in the table-edge frame.

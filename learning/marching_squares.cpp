@@ -14,7 +14,8 @@ ScalarGrid ScalarGrid::sample(const std::function<double(const Eigen::Vector2d&)
   ScalarGrid g{origin, cell, nx, ny, {}};
   g.values.resize(static_cast<size_t>(nx) * ny);
   for (int iy = 0; iy < ny; ++iy) {
-    for (int ix = 0; ix < nx; ++ix) g.values[static_cast<size_t>(iy) * nx + ix] = field(g.point(ix, iy));
+    for (int ix = 0; ix < nx; ++ix)
+      g.values[static_cast<size_t>(iy) * nx + ix] = field(g.point(ix, iy));
   }
   return g;
 }
@@ -44,7 +45,8 @@ bool Contour::contains(const Eigen::Vector2d& p) const {
 
 double Contour::length() const {
   double total = 0;
-  for (size_t i = 0, n = points.size(); i < n; ++i) total += (points[(i + 1) % n] - points[i]).norm();
+  for (size_t i = 0, n = points.size(); i < n; ++i)
+    total += (points[(i + 1) % n] - points[i]).norm();
   return total;
 }
 
@@ -91,8 +93,8 @@ std::vector<Contour> zero_contours(const ScalarGrid& grid) {
         v[k] = f.at(cx[k], cy[k]);
         in[k] = v[k] > 0;
       }
-      const int64_t edge_key[4] = {key(ix, iy, false), key(ix + 1, iy, true), key(ix, iy + 1, false),
-                                   key(ix, iy, true)};
+      const int64_t edge_key[4] = {key(ix, iy, false), key(ix + 1, iy, true),
+                                   key(ix, iy + 1, false), key(ix, iy, true)};
       auto cut = [&](int k) { return in[k] != in[(k + 1) % 4]; };
       auto add = [&](int a, int b) {
         // Going round the cell counter-clockwise, the segment starts on the edge that leaves the

@@ -53,7 +53,8 @@ Alignment best_alignment(const std::vector<Eigen::Vector2d>& reference,
   for (int reversed = 0; reversed < 2; ++reversed) {
     for (int shift = 0; shift < n; ++shift) {
       Alignment a{shift, reversed == 1, 0};
-      for (int i = 0; i < n; ++i) a.cost += ((shape[index(a, i, n)] - cs) - (reference[i] - cr)).norm();
+      for (int i = 0; i < n; ++i)
+        a.cost += ((shape[index(a, i, n)] - cs) - (reference[i] - cr)).norm();
       if (a.cost < best.cost) best = a;
     }
   }
@@ -90,7 +91,8 @@ PointDistributionModel fit_pdm(const Eigen::MatrixXd& h, double energy) {
   PointDistributionModel pdm;
   pdm.mean = h.colwise().mean().transpose();
   const Eigen::MatrixXd centred = h.rowwise() - pdm.mean.transpose();
-  const Eigen::MatrixXd covariance = centred.transpose() * centred / static_cast<double>(h.rows() - 1);
+  const Eigen::MatrixXd covariance =
+      centred.transpose() * centred / static_cast<double>(h.rows() - 1);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
   // Eigen orders them ascending; rounding can leave tiny negatives where the rank ends.
   pdm.eigenvalues = solver.eigenvalues().reverse().cwiseMax(0.0);
@@ -122,7 +124,8 @@ Eigen::MatrixXd design(const Eigen::MatrixXd& t) {
 
 Eigen::MatrixXd fit_task_mapping(const Eigen::MatrixXd& t, const Eigen::MatrixXd& b) {
   if (t.rows() != b.rows() || t.cols() != 2 || t.rows() < 3) {
-    throw std::invalid_argument("the task mapping needs at least 3 positions with 2 parameters each");
+    throw std::invalid_argument(
+        "the task mapping needs at least 3 positions with 2 parameters each");
   }
   return design(t).colPivHouseholderQr().solve(b);
 }

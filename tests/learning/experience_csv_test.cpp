@@ -16,7 +16,7 @@ ExperienceSet sample_set() {
   s.arm = Arm::Right;
   s.seed = 42;
   s.episodes.push_back({0, {-0.45, 0.1}, {-0.5, -0.4}, {-0.45, 0.1}, {-0.5, -0.4}, true});
-  s.episodes.push_back({1, {0.15, 0.2}, {0.3, -0.7}, {0.15, 0.2}, {0.3, -0.7}, false});
+  s.episodes.push_back({1, {0.15, 0.2}, {0.3, -0.7}, {0.15, 0.2}, {0.1 / 3, -2.0 / 3}, false});
   return s;
 }
 
@@ -44,7 +44,7 @@ TEST(ExperienceCsv, RoundTrips) {
   for (size_t i = 0; i < 2; ++i) {
     EXPECT_EQ(r.episodes[i].position, s.episodes[i].position);
     EXPECT_TRUE(r.episodes[i].cup_world.isApprox(s.episodes[i].cup_world));
-    EXPECT_TRUE(r.episodes[i].robot_edge.isApprox(s.episodes[i].robot_edge));
+    EXPECT_EQ(r.episodes[i].robot_edge, s.episodes[i].robot_edge);  // exactly
     EXPECT_EQ(r.episodes[i].success, s.episodes[i].success);
   }
   EXPECT_EQ(experience_csv(r), experience_csv(s));
@@ -60,8 +60,8 @@ TEST(ExperienceCsv, FileRoundTripsAndMissingFileIsAnError) {
 }
 
 TEST(ExperienceCsv, MalformedLinesNameFileAndLine) {
-  EXPECT_EQ(error_of(""), std::string("exp.csv:1: expected the column line '") +
-                              kExperienceColumns + "'");
+  EXPECT_EQ(error_of(""),
+            std::string("exp.csv:1: expected the column line '") + kExperienceColumns + "'");
   EXPECT_NE(error_of("position,x\n").find("exp.csv:1: expected the column line"),
             std::string::npos);
   EXPECT_EQ(error_of("# arm left\n" + kHeader + "0,1,2,3\n"),

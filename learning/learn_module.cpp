@@ -1,0 +1,10 @@
+#include "learning/learn_module.hpp"
+
+#include "learning/learn_command.hpp"
+
+extern "C" __attribute__((visibility("default"))) const arplan::learning::LearnModule*
+arplan_learn_module() {
+  static const arplan::learning::LearnModule module{arplan::learning::LearnModule::kVersion,
+                                                    &arplan::learning::run_learn_command};
+  return &module;
+}
