@@ -1,44 +1,60 @@
-# Layer 5: learning ARPLACEs. The offline half collects experience in the simulator and fits a
-# GSM (SVMs through libsvm, the PDM through Eigen); it runs inside rpl's loadable learning module.
+# Layer 5: learning ARPLACEs. The online half (a GSM file in, an ARPLACE map out) needs only
+# Eigen and nlohmann-json, so it builds without the simulator, as a real robot would use it.
 find_package(Eigen3 CONFIG REQUIRED)
-find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
-find_library(LIBSVM_LIBRARY svm REQUIRED)
+find_package(nlohmann_json CONFIG REQUIRED)
 
+add_library(arplan_arplace STATIC
+  arplace.cpp
+  atomic_file.cpp
+  coverage_grid.cpp
+  geometry.cpp
+  gsm.cpp
+  gsm_file.cpp
+  map_merging.cpp
+  pose_convolution.cpp
+  probability_map.cpp
+)
+set_target_properties(arplan_arplace PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(arplan_arplace PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_link_libraries(arplan_arplace PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+
+# The offline half collects experience in the simulator and fits a GSM (SVMs through libsvm, the
+# PDM through Eigen); rpl runs it inside its loadable learning module.
 if(ARPLAN_BUILD_SIM)
-  # The offline half without the simulator: from an experience set to a GSM.
-  add_library(arplan_learning_fit OBJECT
-    experience.cpp
-    gsm_learning.cpp
-    learning_report.cpp
-    marching_squares.cpp
-    point_distribution_model.cpp
-    svm_classifier.cpp
-  )
-  set_target_properties(arplan_learning_fit PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_include_directories(arplan_learning_fit PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${LIBSVM_INCLUDE})
-  target_link_libraries(arplan_learning_fit PUBLIC Eigen3::Eigen)
-
-  # Collecting episodes, which needs the simulator.
-  add_library(arplan_learning_collect OBJECT episodes.cpp)
-  set_target_properties(arplan_learning_collect PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  target_include_directories(arplan_learning_collect PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(arplan_learning_collect PUBLIC Eigen3::Eigen)
-
-  set(LEARNING_OFFLINE_OBJECTS $<TARGET_OBJECTS:arplan_learning_fit>
-                               $<TARGET_OBJECTS:arplan_learning_collect>)
-  add_library(arplan_learning_offline STATIC ${LEARNING_OFFLINE_OBJECTS})
-  target_include_directories(arplan_learning_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-  target_link_libraries(arplan_learning_offline PUBLIC arplan_sim Eigen3::Eigen ${LIBSVM_LIBRARY})
-
-  # Loaded by `rpl learn` with dlopen (learn_module.hpp): the simulator's objects, the offline
-  # half's and the GSM file code in one module, so rpl's start-up loads none of them. As with the
-  # simulator module, the runtime's symbols resolve against the rpl executable.
+  find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
+  find_library(LIBSVM_LIBRARY svm REQUIRED)
   find_package(Simbody CONFIG REQUIRED)
   find_package(fcl CONFIG REQUIRED)
   find_package(ccd CONFIG REQUIRED)
   find_package(PNG REQUIRED)
   find_package(Threads REQUIRED)
-  add_library(arplan_learn_module MODULE learn_module.cpp learn_command.cpp ${LEARNING_OFFLINE_OBJECTS}
+
+  add_library(arplan_learning_offline_objects OBJECT
+    episodes.cpp
+    experience.cpp
+    gsm_learning.cpp
+    learn_command.cpp
+    learning_report.cpp
+    marching_squares.cpp
+    point_distribution_model.cpp
+    svm_classifier.cpp
+  )
+  set_target_properties(arplan_learning_offline_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(arplan_learning_offline_objects PUBLIC ${PROJECT_SOURCE_DIR}
+                             PRIVATE ${LIBSVM_INCLUDE})
+  target_link_libraries(arplan_learning_offline_objects PUBLIC Eigen3::Eigen)
+
+  # For the tests, benchmarks and C++ hosts.
+  add_library(arplan_learning_offline STATIC $<TARGET_OBJECTS:arplan_learning_offline_objects>)
+  target_include_directories(arplan_learning_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+  target_link_libraries(arplan_learning_offline PUBLIC arplan_arplace arplan_sim Eigen3::Eigen
+                        ${LIBSVM_LIBRARY})
+
+  # Loaded by `rpl learn` with dlopen (learn_module.hpp): the simulator's objects, the offline
+  # half's and the GSM file code in one module, so rpl's start-up loads none of them. As with the
+  # simulator module, the runtime's symbols resolve against the rpl executable.
+  add_library(arplan_learn_module MODULE learn_module.cpp
+              $<TARGET_OBJECTS:arplan_learning_offline_objects>
               $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>)
   target_include_directories(arplan_learn_module PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(arplan_learn_module PRIVATE arplan_arplace Eigen3::Eigen ${LIBSVM_LIBRARY}

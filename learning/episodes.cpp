@@ -15,31 +15,7 @@
 
 namespace arplan::learning {
 
-Eigen::Vector2d edge_local(const TableEdgeFrame& frame, const Eigen::Vector2d& world) {
-  const Eigen::Vector2d d = world - frame.origin;
-  return {d.dot(frame.along), d.dot(frame.into())};
-}
-
-Eigen::Vector2d edge_world(const TableEdgeFrame& frame, const Eigen::Vector2d& local) {
-  return frame.origin + local.x() * frame.along + local.y() * frame.into();
-}
-
 namespace {
-
-// The frame of the edge of `t` nearest to `cup`: the simulator's facing heading points into the
-// table across that edge, and the edge's middle lies half the table's extent back from the centre.
-TableEdgeFrame nearest_edge(const sim::Table& t, const Eigen::Vector2d& cup) {
-  const double heading = sim::heading_facing_table(t, {cup.x(), cup.y()});
-  const Eigen::Vector2d into(std::cos(heading), std::sin(heading));
-  const Eigen::Vector2d table_x(std::cos(t.pose.theta), std::sin(t.pose.theta));
-  const bool across_length = std::abs(into.dot(table_x)) < 0.5;  // front or back edge
-  TableEdgeFrame f;
-  f.along = {into.y(), -into.x()};
-  f.half_length = (across_length ? t.length : t.width) / 2;
-  const double depth = (across_length ? t.width : t.length) / 2;
-  f.origin = Eigen::Vector2d(t.pose.x, t.pose.y) - depth * into;
-  return f;
-}
 
 bool same_frame(const TableEdgeFrame& a, const TableEdgeFrame& b) {
   return (a.origin - b.origin).norm() < 1e-9 && (a.along - b.along).norm() < 1e-9;
@@ -79,9 +55,9 @@ TrainingSetup training_setup(const sim::WorldSpec& world, const std::string& nam
              table->pose.theta, table->length,
              table->width,      table->height};
   for (const sim::Vec2& p : set->positions) s.cups.emplace_back(p.x, p.y);
-  s.frame = nearest_edge(*table, s.cups.front());
+  s.frame = nearest_edge_frame(s.table, s.cups.front());
   for (size_t i = 1; i < s.cups.size(); ++i) {
-    if (!same_frame(s.frame, nearest_edge(*table, s.cups[i]))) {
+    if (!same_frame(s.frame, nearest_edge_frame(s.table, s.cups[i]))) {
       throw LearnError("cup-positions " + set->name + ": position " + std::to_string(i) +
                        " lies nearest to another edge of " + table->name +
                        " than position 0; one GSM is learned for one edge");
@@ -117,7 +93,7 @@ ExperienceSet collect_experience(const sim::WorldSpec& world, const TrainingSetu
     throw LearnError("world '" + world.name + "': " + e.what());
   }
   const sim::Arm arm = rq.arm == Arm::Left ? sim::Arm::Left : sim::Arm::Right;
-  const double heading = std::atan2(setup.frame.into().y(), setup.frame.into().x());
+  const double heading = setup.frame.facing_heading();
   std::atomic<int> next{0}, done{0};
   auto work = [&](sim::ScenarioRunner& runner) {
     constexpr int kChunk = 16;
@@ -127,12 +103,12 @@ ExperienceSet collect_experience(const sim::WorldSpec& world, const TrainingSetu
         Episode& e = set.episodes[i];
         e.position = i / per;
         e.cup_world = setup.cups[e.position];
-        e.cup_edge = edge_local(setup.frame, e.cup_world);
+        e.cup_edge = setup.frame.to_local(e.cup_world);
         // Two streams per episode: one draws the goal, the other is the scenario's own noise.
         const uint64_t draw = sim::cell_seed(rq.seed ^ 0xA5A5'5A5A'C3C3'3C3Cull, i);
         e.robot_edge = {e.cup_edge.x() + g.half_width * (2 * unit(draw) - 1),
                         -g.far + (g.far - g.near) * unit(sim::cell_seed(draw, 1))};
-        e.robot_world = edge_world(setup.frame, e.robot_edge);
+        e.robot_world = setup.frame.to_world(e.robot_edge);
         sim::ScenarioInput in;
         in.goal = {e.robot_world.x(), e.robot_world.y(), heading};
         in.cup_true = {e.cup_world.x(), e.cup_world.y()};

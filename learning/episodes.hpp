@@ -53,8 +53,4 @@ ExperienceSet collect_experience(const sim::WorldSpec& world, const TrainingSetu
                                  const EpisodeRequest& request,
                                  const EpisodeProgress& progress = {});
 
-// The edge-frame coordinates of a world point.
-Eigen::Vector2d edge_local(const TableEdgeFrame& frame, const Eigen::Vector2d& world);
-Eigen::Vector2d edge_world(const TableEdgeFrame& frame, const Eigen::Vector2d& local);
-
 }  // namespace arplan::learning

@@ -1,11 +1,26 @@
-# gtest suites of the learning layer.
+# gtest suite of the online ARPLACE half; it links only arplan_arplace (Eigen and JSON).
+add_executable(learning_tests
+  arplace_test.cpp
+  convolution_test.cpp
+  coverage_grid_test.cpp
+  geometry_test.cpp
+  gsm_file_test.cpp
+  merging_test.cpp
+  online_api_example_test.cpp
+  probability_map_test.cpp
+)
+target_link_libraries(learning_tests PRIVATE arplan_arplace GTest::gtest_main)
+target_include_directories(learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(learning_tests DISCOVERY_TIMEOUT 60)
+
+# The offline half: contours, the PDM, the experience CSV, `rpl learn` and a small real run.
 if(ARPLAN_BUILD_SIM)
-  # The offline half: contours, the PDM, the experience CSV and a small real learning run.
   add_executable(learning_offline_tests
     marching_squares_test.cpp
     point_distribution_model_test.cpp
     experience_csv_test.cpp
     gsm_learning_test.cpp
+    learn_command_test.cpp
   )
   target_link_libraries(learning_offline_tests PRIVATE arplan_learning_offline GTest::gtest_main)
   target_compile_definitions(learning_offline_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
