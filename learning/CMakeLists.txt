@@ -3,6 +3,18 @@
 find_package(Eigen3 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 
+# The shipped models (learning/models/, made by `rpl learn`) are compiled in as strings.
+set(SHIPPED_MODELS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shipped_models_text.cpp)
+add_custom_command(
+  OUTPUT ${SHIPPED_MODELS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DLEFT=${CMAKE_CURRENT_SOURCE_DIR}/models/left.gsm.json
+          -DRIGHT=${CMAKE_CURRENT_SOURCE_DIR}/models/right.gsm.json -DOUTPUT=${SHIPPED_MODELS_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_models.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/left.gsm.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/models/right.gsm.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/embed_models.cmake
+  COMMENT "Embedding the shipped GSMs")
+
 add_library(arplan_arplace STATIC
   arplace.cpp
   atomic_file.cpp
@@ -13,6 +25,8 @@ add_library(arplan_arplace STATIC
   map_merging.cpp
   pose_convolution.cpp
   probability_map.cpp
+  shipped_models.cpp
+  ${SHIPPED_MODELS_CPP}
 )
 set_target_properties(arplan_arplace PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(arplan_arplace PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

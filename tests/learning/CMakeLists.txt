@@ -13,7 +13,8 @@ target_link_libraries(learning_tests PRIVATE arplan_arplace GTest::gtest_main)
 target_include_directories(learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(learning_tests DISCOVERY_TIMEOUT 60)
 
-# The offline half: contours, the PDM, the experience CSV, `rpl learn` and a small real run.
+# The offline half: contours, the PDM, the experience CSV, `rpl learn`, a small real run, and
+# the shipped models re-learned.
 if(ARPLAN_BUILD_SIM)
   add_executable(learning_offline_tests
     marching_squares_test.cpp
@@ -21,6 +22,7 @@ if(ARPLAN_BUILD_SIM)
     experience_csv_test.cpp
     gsm_learning_test.cpp
     learn_command_test.cpp
+    shipped_models_test.cpp
   )
   target_link_libraries(learning_offline_tests PRIVATE arplan_learning_offline GTest::gtest_main)
   target_compile_definitions(learning_offline_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
