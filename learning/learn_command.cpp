@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
-#include <optional>
 
 #include "learning/episodes.hpp"
 #include "learning/gsm_learning.hpp"
