@@ -40,7 +40,6 @@ if(ARPLAN_BUILD_SIM)
   find_package(Simbody CONFIG REQUIRED)
   find_package(fcl CONFIG REQUIRED)
   find_package(ccd CONFIG REQUIRED)
-  find_package(PNG REQUIRED)
   find_package(Threads REQUIRED)
 
   add_library(arplan_learning_offline_objects OBJECT
@@ -72,7 +71,7 @@ if(ARPLAN_BUILD_SIM)
               $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>)
   target_include_directories(arplan_learn_module PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(arplan_learn_module PRIVATE arplan_arplace Eigen3::Eigen ${LIBSVM_LIBRARY}
-                        ${Simbody_LIBRARIES} fcl ccd PNG::PNG Threads::Threads)
+                        arplan_draw ${Simbody_LIBRARIES} fcl ccd Threads::Threads)
   set_target_properties(arplan_learn_module PROPERTIES
     PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/arplan)
 endif()
