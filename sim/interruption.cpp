@@ -52,6 +52,8 @@ WorldState state_at(const SimWorld& w, const std::vector<Keyframe>& frames, doub
   const double f = span > 0 ? std::clamp((t - a.time) / span, 0.0, 1.0) : 1.0;
   WorldState s = a.state;
   s.robot = between(a.state.robot, b.state.robot, f);
+  // Part-way through a motion the robot knows where it is; errors come with arrival.
+  if (!same(s.robot, a.state.robot)) s.belief = {s.robot};
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const int i = static_cast<int>(arm);
     s.arms[i].q = between(a.state.arms[i].q, b.state.arms[i].q, f);
@@ -89,8 +91,10 @@ void ActionRecording::cut_short(double t, const std::vector<SimEvent>& replayed,
       return std::any_of(frames_.begin(), frames_.end(),
                          [&](const Keyframe& k) { return !same(part(k.state), part(first)); });
     };
-    if (changed([](const WorldState& s) -> const Pose2& { return s.robot; }))
+    if (changed([](const WorldState& s) -> const Pose2& { return s.robot; })) {
       now.robot = then.robot;
+      now.belief = then.belief;
+    }
     for (size_t i = 0; i < now.arms.size(); ++i) {
       if (changed([i](const WorldState& s) -> const ArmState& { return s.arms[i]; }))
         now.arms[i] = then.arms[i];

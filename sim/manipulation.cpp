@@ -234,9 +234,10 @@ ManipulationResult reach_and_grasp(SimWorld& w, Arm arm, const std::string& obje
   }
   const RobotSpec& s = w.robot_spec();
   const ArmChain& chain = w.kinematics().chain(arm);
-  const Frame3 B = planar_frame(w.robot_pose());
+  // Planned in the base frame the robot believes in; the arm then acts from the true base.
+  const Frame3 believed_base = planar_frame(w.robot_belief().pose);
   const Eigen::Vector3d believed(estimate.x, estimate.y, estimate.z + cup->height / 2);
-  const Frame3 target = grasp_frame(s, arm, B.inverse() * believed);
+  const Frame3 target = grasp_frame(s, arm, believed_base.inverse() * believed);
   Frame3 pre = target;
   pre.p -= s.pregrasp_distance * target.R.col(0);
 
@@ -254,7 +255,7 @@ ManipulationResult reach_and_grasp(SimWorld& w, Arm arm, const std::string& obje
   w.advance(w.time_model().gripper_close);
 
   // Where the gripper really is differs from the plan by a little execution noise.
-  Frame3 tool = B * chain.tool(w.arm(arm).q);
+  Frame3 tool = planar_frame(w.robot_pose()) * chain.tool(w.arm(arm).q);
   std::normal_distribution<double> noise(0.0, s.execution_sigma);
   tool.p.x() += noise(w.rng());
   tool.p.y() += noise(w.rng());
@@ -336,10 +337,10 @@ ManipulationResult put_down(SimWorld& w, Arm arm, Vec2 place) {
   }
   const RobotSpec& s = w.robot_spec();
   const ArmChain& chain = w.kinematics().chain(arm);
-  const Frame3 B = planar_frame(w.robot_pose());
+  const Frame3 believed_base = planar_frame(w.robot_belief().pose);
   // Released a few millimetres above the top, so the cup's base clears it on the way down.
   const Eigen::Vector3d point(place.x, place.y, support->height + cup.height / 2 + 0.005);
-  const Frame3 target = grasp_frame(s, arm, B.inverse() * point);
+  const Frame3 target = grasp_frame(s, arm, believed_base.inverse() * point);
   Frame3 above = target;
   above.p.z() += s.lift_height;
   const IkResult ik_above = chain.solve(above, w.arm(arm).q);
@@ -358,8 +359,11 @@ ManipulationResult put_down(SimWorld& w, Arm arm, Vec2 place) {
   w.advance(w.time_model().gripper_open);
   cup.held_by.reset();
   cup.on = support->name;
-  cup.position = {place.x, place.y, support->height};
-  w.scene().move_cylinder(cup.scene_id, {place.x, place.y, support->height});
+  // The arm put the cup where the plan meant, but seen from the true base: it lands off
+  // `place` by the robot's localisation error.
+  const Eigen::Vector3d released = planar_frame(w.robot_pose()) * (believed_base.inverse() * point);
+  cup.position = {released.x(), released.y(), support->height};
+  w.scene().move_cylinder(cup.scene_id, {released.x(), released.y(), support->height});
   w.scene().set_enabled(cup.scene_id, true);
   w.arm(arm).holding.clear();
   SimEvent e;

@@ -1,6 +1,7 @@
 // The manipulation process modules: reach-and-grasp, lift and put-down. A grasp is planned from
-// the *estimated* cup pose (IK within joint limits, then a collision-checked arm path) and
-// succeeds only if the *true* cup is inside the gripper's capture region when the jaws close.
+// the *estimated* cup pose and the *believed* base pose (IK within joint limits, then a
+// collision-checked arm path); the arm moves from the *true* base, and the grasp succeeds only
+// if the *true* cup is inside the gripper's capture region when the jaws close.
 #pragma once
 
 #include <string>
@@ -21,7 +22,8 @@ ManipulationResult reach_and_grasp(SimWorld& world, Arm arm, const std::string& 
                                    const Vec3& estimate);
 // Raises the carried cup off its support, then brings it in to the carry posture.
 ManipulationResult lift(SimWorld& world, Arm arm);
-// Sets the carried cup down with its base centre at `place` on whatever table is there, then
+// Sets the carried cup down with its base centre at `place` (planned from the believed base
+// pose, so it lands off `place` by the localisation error) on whatever table is there, then
 // returns the arm to its home posture.
 ManipulationResult put_down(SimWorld& world, Arm arm, Vec2 place);
 

@@ -107,6 +107,15 @@ Rgb outcome_colour(Reason r) {
   }
 }
 
+Rgb rate_colour(const SuccessMap& m, int ix, int iy) {
+  const Rgb ok = outcome_colour(Reason::None), failed = outcome_colour(m.at(ix, iy));
+  const double f = m.rate(ix, iy);
+  auto mix = [f](uint8_t a, uint8_t b) {
+    return static_cast<uint8_t>(std::lround(a + f * (static_cast<double>(b) - a)));
+  };
+  return {mix(failed.r, ok.r), mix(failed.g, ok.g), mix(failed.b, ok.b)};
+}
+
 RasterImage render_world(const WorldSpec& w, const Pose2& robot, const std::vector<Vec2>& path,
                          const RobotSpec& spec) {
   const Room& room = w.room;
@@ -167,7 +176,7 @@ RasterImage render_success_map(const WorldSpec& w, const SuccessMap& m) {
       const PixelPoint p = v.px({x0 + ix * m.cell, y0 + (iy + 1) * m.cell});
       img.fill_rect(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)),
                     static_cast<int>(std::lround(p.x + cell_px)),
-                    static_cast<int>(std::lround(p.y + cell_px)), outcome_colour(m.at(ix, iy)));
+                    static_cast<int>(std::lround(p.y + cell_px)), rate_colour(m, ix, iy));
     }
   }
   // Furniture is drawn translucent over the cells so the blocked cells under it stay visible.
@@ -202,6 +211,10 @@ RasterImage render_success_map(const WorldSpec& w, const SuccessMap& m) {
   img.text(lx, ly + 14, info, kInk);
   img.text(lx, ly + 28, "robot faces table edge", kInk);
   img.text(lx, ly + 42, "axes in metres", kInk);
+  std::snprintf(info, sizeof info, "shade: success rate of %d", m.episodes);
+  img.text(lx, ly + 56, info, kInk);
+  img.text(lx, ly + 70, "episodes, from failure", kInk);
+  img.text(lx, ly + 84, "colour to green", kInk);
   return img;
 }
 

@@ -17,7 +17,10 @@ RasterImage render_world(const WorldSpec& world, const Pose2& robot,
 
 RasterImage render_success_map(const WorldSpec& world, const SuccessMap& map);
 
-// The colour a cell of the given outcome is painted in the success map.
+// The colour of an outcome in the success map's legend.
 Rgb outcome_colour(Reason r);
+// A cell's colour: from its most frequent failure's colour (none failed: green) towards green
+// in proportion to its success rate.
+Rgb rate_colour(const SuccessMap& map, int ix, int iy);
 
 }  // namespace arplan::sim

@@ -17,6 +17,7 @@ constexpr ClassMask kStatic =
     mask_of(ObjectClass::Wall) | mask_of(ObjectClass::Table) | mask_of(ObjectClass::Obstacle);
 constexpr double kComfortDistance = 0.25;  // m beyond the footprint where the cost is raised
 constexpr double kNearPenalty = 4.0;
+constexpr float kStepLength[8] = {1, 1, 1, 1, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
 
 }  // namespace
 
@@ -105,6 +106,42 @@ bool NavGrid::clear_line(Vec2 a, Vec2 b, int start_cell, int goal_cell) const {
   return true;
 }
 
+// The wave: cost-to-`source` for every cell reachable from it. Step costs are symmetric, so the
+// same wave serves every goal planned from one start; it is kept until the start moves.
+const std::vector<float>& NavGrid::wave_from(int source) const {
+  if (wave_source_ == source) return wave_;
+  const int n = nx_ * ny_;
+  wave_.assign(n, std::numeric_limits<float>::infinity());
+  wave_source_ = source;
+  auto passable = [&](int i) { return !lethal_[i] || i == source; };
+  using Item = std::pair<float, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  wave_[source] = 0;
+  open.push({0.0f, source});
+  static constexpr int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  while (!open.empty()) {
+    const auto [c, i] = open.top();
+    open.pop();
+    if (c > wave_[i]) continue;
+    const int ix = i % nx_, iy = i / nx_;
+    for (int k = 0; k < 8; ++k) {
+      const int jx = ix + dx[k], jy = iy + dy[k];
+      if (jx < 0 || jy < 0 || jx >= nx_ || jy >= ny_) continue;
+      const int j = index(jx, jy);
+      if (!passable(j)) continue;
+      // A diagonal step may not cut the corner of a lethal cell.
+      if (k >= 4 && (!passable(index(jx, iy)) || !passable(index(ix, jy)))) continue;
+      const float nc = c + kStepLength[k] * 0.5f * (step_cost_[i] + step_cost_[j]);
+      if (nc < wave_[j]) {
+        wave_[j] = nc;
+        open.push({nc, j});
+      }
+    }
+  }
+  return wave_;
+}
+
 NavPlan NavGrid::plan(Vec2 start, Vec2 goal, bool start_free, bool goal_free) const {
   NavPlan out;
   const int s = cell_of(start), g = cell_of(goal);
@@ -116,58 +153,51 @@ NavPlan NavGrid::plan(Vec2 start, Vec2 goal, bool start_free, bool goal_free) co
     out.reason = Reason::Blocked;
     return out;
   }
-  auto passable = [&](int i) { return !lethal_[i] || i == s || i == g; };
-
-  // The wave: cost-to-goal for every reachable cell.
-  const int n = nx_ * ny_;
-  std::vector<float> cost(n, std::numeric_limits<float>::infinity());
-  using Item = std::pair<float, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  cost[g] = 0;
-  open.push({0.0f, g});
+  const std::vector<float>& cost = wave_from(s);
   static constexpr int dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static constexpr int dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-  static constexpr float dl[8] = {1, 1, 1, 1, 1.41421356f, 1.41421356f, 1.41421356f, 1.41421356f};
-  while (!open.empty()) {
-    const auto [c, i] = open.top();
-    open.pop();
-    if (c > cost[i]) continue;
-    if (i == s) break;
-    const int ix = i % nx_, iy = i / nx_;
+  // A goal the conservative grid marks lethal, but whose exact pose is clear, is entered from
+  // its best neighbour; the wave did not spread into it.
+  float goal_cost = cost[g];
+  if (!std::isfinite(goal_cost)) {
+    const int gx = g % nx_, gy = g / nx_;
     for (int k = 0; k < 8; ++k) {
-      const int jx = ix + dx[k], jy = iy + dy[k];
+      const int jx = gx + dx[k], jy = gy + dy[k];
       if (jx < 0 || jy < 0 || jx >= nx_ || jy >= ny_) continue;
       const int j = index(jx, jy);
-      if (!passable(j)) continue;
-      // A diagonal step may not cut the corner of a lethal cell.
-      if (k >= 4 && (!passable(index(jx, iy)) || !passable(index(ix, jy)))) continue;
-      const float nc = c + dl[k] * 0.5f * (step_cost_[i] + step_cost_[j]);
-      if (nc < cost[j]) {
-        cost[j] = nc;
-        open.push({nc, j});
-      }
+      if (k >= 4 && (lethal_[index(jx, gy)] || lethal_[index(gx, jy)])) continue;
+      goal_cost =
+          std::min(goal_cost, cost[j] + kStepLength[k] * 0.5f * (step_cost_[g] + step_cost_[j]));
     }
   }
-  if (!std::isfinite(cost[s])) {
+  if (!std::isfinite(goal_cost)) {
     out.reason = Reason::NoPath;
     return out;
   }
 
-  // Descend the wave from the start, then keep only the corners a straight leg cannot skip.
-  std::vector<int> cells{s};
-  for (int i = s; i != g;) {
+  // Descend the wave from the goal to the start, then keep only the corners a straight leg
+  // cannot skip.
+  std::vector<int> cells{g};
+  float at_cost = goal_cost;
+  for (int i = g; i != s;) {
     const int ix = i % nx_, iy = i / nx_;
     int best = i;
+    float best_cost = at_cost;
     for (int k = 0; k < 8; ++k) {
       const int jx = ix + dx[k], jy = iy + dy[k];
       if (jx < 0 || jy < 0 || jx >= nx_ || jy >= ny_) continue;
       const int j = index(jx, jy);
-      if (cost[j] < cost[best]) best = j;
+      if (cost[j] < best_cost) {
+        best = j;
+        best_cost = cost[j];
+      }
     }
     if (best == i) break;
     i = best;
+    at_cost = best_cost;
     cells.push_back(i);
   }
+  std::reverse(cells.begin(), cells.end());
   std::vector<Vec2> points;
   points.push_back(start);
   for (size_t k = 1; k + 1 < cells.size(); ++k) points.push_back(centre(cells[k]));

@@ -1,6 +1,7 @@
 // The navigation map and its wavefront planner, after Player's wavefront driver: an occupancy
 // grid of the base footprint (tested cell by cell with FCL), a cost that rises near obstacles,
-// a Dijkstra wave from the goal, and a descent from the start simplified to straight legs.
+// a Dijkstra wave from the start (kept for the next goal from the same start), and a descent
+// from the goal simplified to straight legs.
 #pragma once
 
 #include <cstdint>
@@ -45,12 +46,16 @@ class NavGrid {
   int cell_of(Vec2 p) const;  // -1 when outside
   Vec2 centre(int i) const;
   bool clear_line(Vec2 a, Vec2 b, int start_cell, int goal_cell) const;
+  const std::vector<float>& wave_from(int source) const;
 
   int nx_ = 0, ny_ = 0;
   double res_ = 0.05;
   Vec2 origin_;
   std::vector<uint8_t> lethal_;
   std::vector<float> step_cost_;  // multiplier of a step's length; higher near obstacles
+  // The last wave computed, from cell `wave_source_`: episodes from one start share it.
+  mutable int wave_source_ = -1;
+  mutable std::vector<float> wave_;
 };
 
 }  // namespace arplan::sim

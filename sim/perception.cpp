@@ -24,6 +24,7 @@ PerceptionResult perceive(SimWorld& w, const std::string& query) {
   w.advance(w.time_model().perceive);
   const PerceptionModel& m = w.perception_model();
   const Pose2 robot = w.robot_pose();
+  const Pose2 belief = w.robot_belief().pose;
   std::normal_distribution<double> unit(0.0, 1.0);
   for (const CupState& c : w.cups()) {
     if (c.held_by || (query != "cup" && c.name != query)) continue;
@@ -38,7 +39,10 @@ PerceptionResult perceive(SimWorld& w, const std::string& query) {
     const double cb = std::cos(bearing), sb = std::sin(bearing);
     Detection d;
     d.object = c.name;
-    d.position = {c.position.x + er * cb - et * sb, c.position.y + er * sb + et * cb, c.position.z};
+    // Seen relative to the true base, reported in the world through the believed one.
+    const Vec2 seen = to_world(belief, to_local(robot, {c.position.x + er * cb - et * sb,
+                                                        c.position.y + er * sb + et * cb}));
+    d.position = {seen.x, seen.y, c.position.z};
     d.range = range;
     perception_covariance(m, range, bearing, d.covariance);
     SimEvent e;

@@ -1,6 +1,9 @@
 // The perceive process module: detections of cups in the sensor's field of view as pose
 // estimates with a covariance. The estimate is the true position plus seeded Gaussian noise
 // whose spread grows with range, so belief comes only from here and never equals the truth.
+// The cup is seen relative to the true base and put into the world through the believed base
+// pose, so its estimate carries the robot's localisation error as a real robot's does (the
+// covariance is the detector's alone).
 #pragma once
 
 #include <string>

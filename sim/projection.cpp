@@ -95,11 +95,29 @@ void record_world_event(Ctx& cx, const SimEvent& e) {
        {"covariance", std::vector<double>{e.covariance[0], e.covariance[1], e.covariance[2]}}});
 }
 
+// (:pose (x y theta) :covariance (xx xy yy)): what the robot believes about its base pose.
+Value belief_plist(Ctx& cx, const PoseBelief& b) {
+  Runtime& rt = cx.rt;
+  StackMark mark(cx);
+  cx.push(number_list(rt, {b.pose.x, b.pose.y, b.pose.theta}));
+  cx.push(number_list(rt, {b.covariance[0], b.covariance[1], b.covariance[2]}));
+  return rt.list({rt.keyword("pose"), cx.sp[-2], rt.keyword("covariance"), cx.sp[-1]});
+}
+
+// Hands the world's belief about the base pose to the plans (*robot-pose* and its covariance).
+void tell_robot_pose(Ctx& cx, const PoseBelief& b) {
+  Runtime& rt = cx.rt;
+  StackMark mark(cx);
+  cx.push(number_list(rt, {b.pose.x, b.pose.y, b.pose.theta}));
+  cx.push(number_list(rt, {b.covariance[0], b.covariance[1], b.covariance[2]}));
+  call(cx, "%set-robot-pose", {cx.sp[-2], cx.sp[-1]});
+}
+
 // Brings the world's clock to the plan's, runs `act` on the world, then replays what happened:
 // the plan's clock advances to each world event in turn, which enters the trace at its time,
 // and then to the end of the action. When the plan evaporates the action on the way, the world
 // goes back to where the action had got at that instant, and the robot's belief about its pose
-// follows the base.
+// follows the base (part-way along a path, the belief is where the base got to).
 template <typename Act>
 void act_in_time(Ctx& cx, Projection& p, const Actor& actor, Act act) {
   SimWorld& w = *p.world;
@@ -129,11 +147,12 @@ void act_in_time(Ctx& cx, Projection& p, const Actor& actor, Act act) {
   if (!cut) return;
   recording.cut_short(plans::plan_time(cx),
                       {happened.begin(), happened.begin() + static_cast<long>(replayed)}, actor);
+  bool moved = false;
   for (const SimEvent& e : w.take_events()) {
     record_world_event(cx, e);
-    if (e.kind == EventKind::LocationChanged)
-      call(cx, "%set-robot-pose", {number_list(cx.rt, {e.pose.x, e.pose.y, e.pose.theta})});
+    moved |= e.kind == EventKind::LocationChanged;
   }
+  if (moved) tell_robot_pose(cx, w.robot_belief());
   std::rethrow_exception(cut);
 }
 
@@ -147,7 +166,7 @@ Value navigation(Ctx& cx, Value action) {
     fail(cx, "navigation-failure", r.reason,
          std::string("cannot reach (") + std::to_string(g[0]) + " " + std::to_string(g[1]) +
              "): " + reason_name(r.reason) + (r.blocked_by.empty() ? "" : " by " + r.blocked_by));
-  return number_list(cx.rt, {r.reached.x, r.reached.y, r.reached.theta});
+  return belief_plist(cx, r.belief);
 }
 
 // What perception is asked for: the object's name if the designator has one, else its type.
@@ -220,12 +239,11 @@ Value manipulation(Ctx& cx, Value action) {
 }
 
 // Before every top-level plan: the world as described, the seed's random source, and the
-// robot's belief about its pose matching where it really starts.
+// robot's belief about its pose matching where it really starts, with no covariance.
 Value reset_projection(Ctx& cx, const Value*, int) {
   Projection& p = projection_of(cx);
   p.world->reset(p.seed);
-  const Pose2 start = p.world->robot_pose();
-  call(cx, "%set-robot-pose", {number_list(cx.rt, {start.x, start.y, start.theta})});
+  tell_robot_pose(cx, p.world->robot_belief());
   return Value::nil();
 }
 

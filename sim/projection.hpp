@@ -5,7 +5,9 @@
 // world as its file describes it, with the random source reseeded, so runs are reproducible.
 //
 // Action designators the modules accept:
-//   navigation    (an action (type navigate) (goal-pose (X Y THETA)))  -> the reached pose
+//   navigation    (an action (type navigate) (goal-pose (X Y THETA)))  -> (:pose (x y theta)
+//                 :covariance (xx xy yy)): where the robot believes it arrived, near the goal
+//                 but not on it; the world's location-changed events carry the true pose
 //   perception    (an action (type detect) (object OBJECT))           -> belief data (:name N
 //                 :position (x y z) :covariance (xx xy yy)) of the nearest match in view
 //   manipulation  (an action (type grasp) (object OBJECT) (arm :left)) -> t, planned from the
@@ -15,8 +17,8 @@
 // A failure signals navigation-failure, perception-failure or manipulation-failure, each with
 // the reason (:reason ik-failure, collision, missed-object, no-path, ...). An action the plan
 // evaporates (a pursue, a deadline) stops in the world at that instant (interruption.hpp): the
-// trace gets a location-changed where the base stopped, which *robot-pose* then holds too, and
-// an action-interrupted for the base or the arm.
+// trace gets a location-changed where the base stopped, which *robot-pose* (the belief) then
+// holds too, and an action-interrupted for the base or the arm.
 #pragma once
 
 #include <cstdint>

@@ -1,10 +1,12 @@
 // The scenario as a sequence of process-module calls on a reset world, so learning data comes
-// from exactly the code that projection uses.
+// from exactly the code that projection uses. Every episode from one start shares the
+// navigation wave of the runner's grid, so only the descent from each goal is planned anew.
 #include "sim/scenario.hpp"
 
 #include <stdexcept>
 
 #include "sim/manipulation.hpp"
+#include "sim/navigation.hpp"
 #include "sim/sim_world.hpp"
 
 namespace arplan::sim {
@@ -23,8 +25,11 @@ WorldSpec with_one_cup(WorldSpec w, std::string& cup) {
 
 }  // namespace
 
-ScenarioRunner::ScenarioRunner(const WorldSpec& world, const std::string& cup) : cup_(cup) {
-  world_ = std::make_unique<SimWorld>(with_one_cup(world, cup_), 0);
+ScenarioRunner::ScenarioRunner(const WorldSpec& world, const std::string& cup,
+                               const NavigationNoise& noise)
+    : cup_(cup) {
+  world_ = std::make_unique<SimWorld>(with_one_cup(world, cup_), 0, RobotSpec{}, TimeModel{},
+                                      PerceptionModel{}, noise);
 }
 
 ScenarioRunner::~ScenarioRunner() = default;
@@ -43,16 +48,22 @@ ScenarioOutcome ScenarioRunner::run(const ScenarioInput& in) {
     return fail(Reason::InvalidInput);
   }
   if (const Reason r = w.place_cup(cup_, in.cup_true); r != Reason::None) return fail(r);
-  Pose2 pose = in.goal;
+  if (in.start) {
+    if (const Reason r = w.place_robot(*in.start); r != Reason::None) return fail(r);
+  }
+  Pose2 goal = in.goal;
   if (in.face_table) {
-    if (const Table* t = nearest_table(w.spec(), {pose.x, pose.y})) {
-      pose.theta = heading_facing_table(*t, {pose.x, pose.y});
+    if (const Table* t = nearest_table(w.spec(), {goal.x, goal.y})) {
+      goal.theta = heading_facing_table(*t, {goal.x, goal.y});
     }
   }
-  out.robot = pose;
-  if (const Reason r = w.place_robot(pose); r != Reason::None) {
-    if (r == Reason::Blocked) out.collided_with = w.scene().name(*w.base_collision(pose));
-    return fail(r);
+  out.goal = goal;
+  const NavigationResult nav = navigate(w, goal);
+  out.reached = nav.reached;
+  out.belief = nav.belief;
+  if (!nav.ok()) {
+    out.collided_with = nav.blocked_by;
+    return fail(nav.reason);
   }
   const CupState& cup = *w.cup(cup_);
   const Vec3 estimate{in.cup_estimate.x, in.cup_estimate.y, cup.position.z};

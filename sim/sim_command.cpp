@@ -27,9 +27,11 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: rpl sim scenario --world W --robot X,Y[,THETA] --cup X,Y [--estimate X,Y]\n"
-    "                        [--arm left|right] [--seed N] [--cup-name NAME]\n"
+    "                        [--start X,Y[,THETA]] [--arm left|right] [--seed N]\n"
+    "                        [--cup-name NAME]\n"
     "       rpl sim sweep --world W --cup X,Y --arm left|right --png FILE [--csv FILE]\n"
-    "                     [--seed N] [--threads N] [--extent M] [--cup-name NAME]\n"
+    "                     [--episodes N] [--seed N] [--threads N] [--extent M]\n"
+    "                     [--cup-name NAME]\n"
     "       rpl sim render --world W --png FILE [--path X,Y[,THETA]]\n";
 
 struct UsageError : std::runtime_error {
@@ -150,7 +152,8 @@ nlohmann::json pose_json(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"the
 
 int scenario(const std::vector<std::string>& args, std::ostream& out) {
   const Flags f = parse_flags(
-      args, 1, {"--world", "--robot", "--cup", "--estimate", "--arm", "--seed", "--cup-name"});
+      args, 1,
+      {"--world", "--robot", "--start", "--cup", "--estimate", "--arm", "--seed", "--cup-name"});
   const std::string world_path = need(f, "--world");
   const auto r = parse_numbers(need(f, "--robot"), 2, 3, "--robot");
   ScenarioInput in;
@@ -160,12 +163,18 @@ int scenario(const std::vector<std::string>& args, std::ostream& out) {
   in.cup_estimate = f.count("--estimate") ? parse_point(f, "--estimate") : in.cup_true;
   in.arm = parse_arm(f);
   in.seed = parse_seed(f);
+  if (f.count("--start")) {
+    const auto s = parse_numbers(f.at("--start"), 2, 3, "--start");
+    in.start = Pose2{s[0], s[1], s.size() > 2 ? s[2] : 0.0};
+  }
   const std::string cup = f.count("--cup-name") ? f.at("--cup-name") : "";
   const WorldSpec world =
       with_cup_at(load_world_file(world_path), cup, in.cup_true, "--cup " + need(f, "--cup"));
   {
     const SimWorld w(world, 0);
     check_base_pose(w, {in.goal.x, in.goal.y}, "--robot " + need(f, "--robot"), "the robot at");
+    if (in.start)
+      check_base_pose(w, {in.start->x, in.start->y}, "--start " + f.at("--start"), "the start");
     if (!w.on_floor(in.cup_estimate))
       throw InputError("--estimate " + f.at("--estimate") + ": the estimate " +
                        point_text(in.cup_estimate) + " is not in the room");
@@ -174,7 +183,11 @@ int scenario(const std::vector<std::string>& args, std::ostream& out) {
   nlohmann::json j = {{"success", o.success},
                       {"reason", reason_name(o.reason)},
                       {"duration", o.duration},
-                      {"robot", pose_json(o.robot)},
+                      {"goal", pose_json(o.goal)},
+                      {"reached", pose_json(o.reached)},
+                      {"belief", pose_json(o.belief.pose)},
+                      {"belief_covariance",
+                       {o.belief.covariance[0], o.belief.covariance[1], o.belief.covariance[2]}},
                       {"arm", arm_name(in.arm)},
                       {"cup_true", {in.cup_true.x, in.cup_true.y}},
                       {"cup_estimate", {in.cup_estimate.x, in.cup_estimate.y}},
@@ -194,7 +207,7 @@ void progress_bar(std::ostream& err, int done, int total) {
 int sweep(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const Flags f = parse_flags(args, 1,
                               {"--world", "--cup", "--arm", "--png", "--csv", "--seed", "--threads",
-                               "--extent", "--cup-name"});
+                               "--extent", "--cup-name", "--episodes"});
   const std::string world_path = need(f, "--world");
   const std::string png = need(f, "--png");
   SweepRequest rq;
@@ -213,6 +226,12 @@ int sweep(const std::vector<std::string>& args, std::ostream& out, std::ostream&
       throw UsageError("--extent must be between 0.05 and 5 metres");
     }
   }
+  if (f.count("--episodes")) {
+    const double e = parse_number(f.at("--episodes"), "--episodes");
+    if (!(e >= 1 && e <= 1000) || e != std::floor(e))
+      throw UsageError("--episodes must be 1 to 1000");
+    rq.episodes = static_cast<int>(e);
+  }
   if (f.count("--cup-name")) rq.cup_name = f.at("--cup-name");
   const WorldSpec world =
       with_cup_at(load_world_file(world_path), rq.cup_name, rq.cup, "--cup " + need(f, "--cup"));
@@ -225,13 +244,10 @@ int sweep(const std::vector<std::string>& args, std::ostream& out, std::ostream&
     err << "sim sweep: " << error << "\n";
     return 1;
   }
-  nlohmann::json j = {{"cells", map.nx * map.ny},
-                      {"successes", map.successes()},
-                      {"seconds", map.seconds},
-                      {"threads", map.threads},
-                      {"png", png},
-                      {"arm", arm_name(rq.arm)},
-                      {"cup", {rq.cup.x, rq.cup.y}}};
+  nlohmann::json j = {{"cells", map.nx * map.ny},     {"episodes", map.episodes},
+                      {"successes", map.successes()}, {"seconds", map.seconds},
+                      {"threads", map.threads},       {"png", png},
+                      {"arm", arm_name(rq.arm)},      {"cup", {rq.cup.x, rq.cup.y}}};
   if (f.count("--csv")) {
     if (!write_file_atomically(f.at("--csv"), success_map_csv(map), error)) {
       err << "sim sweep: " << error << "\n";

@@ -77,8 +77,12 @@ const char* event_kind_name(EventKind k) {
 }
 
 SimWorld::SimWorld(WorldSpec spec, uint64_t seed, RobotSpec robot, TimeModel time,
-                   PerceptionModel perception)
-    : spec_(std::move(spec)), time_(time), perception_(perception), kinematics_(robot) {
+                   PerceptionModel perception, NavigationNoise navigation)
+    : spec_(std::move(spec)),
+      time_(time),
+      perception_(perception),
+      navigation_(navigation),
+      kinematics_(robot) {
   if (auto faults = validate(spec_); !faults.empty()) {
     const WorldFault& f = faults.front();
     throw std::invalid_argument(f.message);
@@ -120,6 +124,7 @@ void SimWorld::reset(uint64_t seed) {
   clock_ = 0;
   events_.clear();
   rng_.seed(seed);
+  navigation_rng_.seed(seed ^ 0x6E61766967617465ull);  // "navigate"
   for (size_t i = 0; i < cups_.size(); ++i) {
     const Cup& c = spec_.cups[i];
     CupState& s = cups_[i];
@@ -131,12 +136,14 @@ void SimWorld::reset(uint64_t seed) {
   }
   for (Arm a : {Arm::Left, Arm::Right}) arm(a) = {home_posture(robot_spec(), a), ""};
   robot_ = spec_.robot_start;
+  belief_ = {robot_};  // the start is given, as AMCL's initial pose
   scene_.move_cylinder(base_id_, {robot_.x, robot_.y, 0});
 }
 
 void SimWorld::restore(const WorldState& s, double time) {
   clock_ = time;
   robot_ = s.robot;
+  belief_ = s.belief;
   scene_.move_cylinder(base_id_, {robot_.x, robot_.y, 0});
   arms_ = s.arms;
   cups_ = s.cups;
@@ -167,6 +174,7 @@ Reason SimWorld::place_robot(const Pose2& pose) {
   if (!on_floor({pose.x, pose.y})) return Reason::OutOfBounds;
   if (base_collision(pose)) return Reason::Blocked;
   robot_ = {pose.x, pose.y, wrap_angle(pose.theta)};
+  belief_ = {robot_};
   scene_.move_cylinder(base_id_, {robot_.x, robot_.y, 0});
   return Reason::None;
 }

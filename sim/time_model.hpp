@@ -8,7 +8,7 @@ namespace arplan::sim {
 struct TimeModel {
   // Navigation: localising, planning and settling cost a fixed overhead per goal, so a short
   // hop costs nearly as much as a long drive, as the paper observed.
-  double navigation_overhead = 10.6;  // s
+  double navigation_overhead = 11.3;  // s
   double forward_speed = 0.35;        // m/s
   double turn_speed = 0.6;            // rad/s
   double perceive = 1.5;              // s per perception request

@@ -97,10 +97,17 @@
 (declare-goal perceive (object)
   "(perceive OBJECT-DESIGNATOR): finds the object and returns a designator bound to the belief.")
 
-;;; The robot's belief about where its base is, kept up to date by navigation.
+;;; The robot's belief about where its base is, (x y theta), and the covariance of its (x, y) as
+;;; (xx xy yy), as localisation reports them; kept up to date by navigation. *robot-pose-goal*
+;;; is the goal the robot last arrived at: the belief lands near it, not on it.
 (defvar *robot-pose* (make-fluent :name 'robot-pose :value nil :traced t))
+(defvar *robot-pose-covariance* (make-fluent :name 'robot-pose-covariance :value nil :traced t))
+(defvar *robot-pose-goal* nil)
 
-(defun %set-robot-pose (pose) (setf (value *robot-pose*) pose))
+(defun %set-robot-pose (pose &optional covariance goal)
+  (setf *robot-pose-goal* goal)
+  (setf (value *robot-pose-covariance*) covariance)
+  (setf (value *robot-pose*) pose))
 
 ;; Poses (x y theta) closer than a centimetre and a hundredth of a radian are the same place.
 (defun same-pose-p (a b)
@@ -122,7 +129,8 @@ it is there already; fails when the location cannot be resolved or reached."
    :seq (list (list 'at-location location))
    (list (lambda ()
            (let ((pose (reference location)))
-             (unless (same-pose-p pose (value *robot-pose*))
+             (unless (or (same-pose-p pose *robot-pose-goal*)
+                         (same-pose-p pose (value *robot-pose*)))
                (achieve `(robot-at ,location)))
              (%trace-event 'at-location :designator (designator-id location)
                            :resolved pose :reached (value *robot-pose*))

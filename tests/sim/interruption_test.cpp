@@ -67,7 +67,8 @@ TEST(Interruption, ANavigationCutShortLeavesTheRobotPartWayAlongItsPath) {
   ASSERT_TRUE(again.ok());
   const double rest = distance({at.x, at.y}, to) / tm.forward_speed;
   EXPECT_GT(again.duration, tm.navigation_overhead + rest);
-  EXPECT_NEAR(w.robot_pose().x, kReachCup1.x, 1e-9);
+  EXPECT_NEAR(w.robot_pose().x, kReachCup1.x,
+              4 * arrival_spread(w.navigation_noise(), again.driven, again.turned).xy);
 }
 
 TEST(Interruption, ANavigationCutDuringItsOverheadOrTurnHasNotDriven) {

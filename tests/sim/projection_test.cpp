@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 
 #include "embedding/interpreter.hpp"
@@ -13,6 +14,7 @@
 #include "plans/plans.hpp"
 #include "plans/trace_io.hpp"
 #include "reasoning/prolog/prolog.hpp"
+#include "sim/navigation_noise.hpp"
 #include "sim_test_worlds.hpp"
 
 namespace arplan::sim {
@@ -130,6 +132,42 @@ TEST(Projection, ProcessModuleFailuresArePlanFailuresWithTheSimsReason) {
                                "  (error (e) (format nil \"~a\" e)))"),
                    false);
   EXPECT_NE(bad.find("goal pose"), std::string::npos) << bad;
+}
+
+// Plans see the belief: *robot-pose* holds where the robot thinks it stopped, and
+// *robot-pose-covariance* the covariance its localisation reports; the world's
+// location-changed event carries where it really stopped.
+TEST(Projection, RobotPoseIsTheBeliefWithItsCovariance) {
+  Projector p(2);
+  Interpreter& l = p.lisp;
+  l.eval("(top-level (achieve '(robot-at (0.05 -0.47 1.5708))))");
+  auto number = [&](const std::string& form) {
+    return std::stod(l.print(l.eval("(float " + form + ")")));
+  };
+  const plans::TraceEvent* moved = nullptr;
+  for (const plans::TraceEvent& e : plans::PlanRuntime::of(l.runtime()).live_trace().events)
+    if (e.kind == "world" && std::get<std::string>(e.fields.at("event")) == "location-changed")
+      moved = &e;
+  ASSERT_TRUE(moved);
+  const auto truth = std::get<std::vector<double>>(moved->fields.at("pose"));
+  const double bx = number("(first (value *robot-pose*))");
+  const double by = number("(second (value *robot-pose*))");
+  const double off = std::hypot(bx - truth[0], by - truth[1]);
+  EXPECT_GT(off, 1e-6);
+  EXPECT_LT(off, 5 * NavigationNoise{}.localisation_along);
+  // Near the goal, not on it.
+  EXPECT_GT(std::hypot(truth[0] - 0.05, truth[1] + 0.47), 1e-6);
+  // The covariance: (xx xy yy), for a robot facing +y mostly the along-heading variance in y.
+  EXPECT_EQ(l.print(l.eval("(length (value *robot-pose-covariance*))")), "3");
+  const double yy = number("(third (value *robot-pose-covariance*))");
+  EXPECT_NEAR(yy, std::pow(NavigationNoise{}.localisation_along, 2), 1e-5);
+  // Both fluents are traced, and set together.
+  EXPECT_EQ(l.print(l.eval("(length (force-ll (prolog '(holds (fluent-value robot-pose-covariance "
+                           "?c) (at 30.0)))))")),
+            "1");
+  // A plan starts from the world's start, known exactly.
+  l.eval("(top-level nil)");
+  EXPECT_EQ(l.print(l.eval("(value *robot-pose-covariance*)")), "(0.0 0.0 0.0)");
 }
 
 }  // namespace

@@ -71,6 +71,8 @@ TEST(SuccessRegion, ACupHalfAMetreIntoTheTableIsOutOfReach) {
   for (Arm arm : {Arm::Left, Arm::Right}) {
     SweepRequest rq = request({0, 0.5}, arm);
     rq.half_extent = 1.2;
+    // The reach itself, from exactly where the robot was sent.
+    rq.noise = NavigationNoise::none();
     const SuccessMap m = sweep_success_map(w, rq);
     EXPECT_EQ(m.successes(), 0) << arm_name(arm);
     // Not for want of trying: most places around the table are open floor, where the arm
@@ -81,8 +83,12 @@ TEST(SuccessRegion, ACupHalfAMetreIntoTheTableIsOutOfReach) {
 
 TEST(SuccessRegion, EachArmsRegionLiesToTheOtherSideOfTheCup) {
   const WorldSpec w = testing::one_table_room();
-  const Region left = region(sweep_success_map(w, request({0, 0.1}, Arm::Left)));
-  const Region right = region(sweep_success_map(w, request({0, 0.1}, Arm::Right)));
+  // Without navigation's errors, which come from one start on one side, the robot's own
+  // symmetry shows exactly.
+  SweepRequest l = request({0, 0.1}, Arm::Left), r = request({0, 0.1}, Arm::Right);
+  l.noise = r.noise = NavigationNoise::none();
+  const Region left = region(sweep_success_map(w, l));
+  const Region right = region(sweep_success_map(w, r));
   // Seen from the robot facing the table (+y), its right is +x: the left arm's region lies to
   // the cup's right, the right arm's to its left.
   EXPECT_GT(left.mean_x, 0.05);
@@ -115,10 +121,45 @@ TEST(Scenario, SucceedsFromAGoodPlaceAndTakesSimulatedTime) {
   const ScenarioOutcome o = execute_scenario(testing::one_table_room(), in_front(Arm::Left));
   EXPECT_TRUE(o.success) << reason_name(o.reason);
   EXPECT_EQ(o.reason, Reason::None);
-  EXPECT_GT(o.duration, 2.0);
-  EXPECT_LT(o.duration, 15.0);
-  // The robot was turned to face the table's edge.
-  EXPECT_NEAR(o.robot.theta, kPi / 2, 1e-12);
+  // Navigation from the start 1.2 m back, then reach, grasp and lift.
+  EXPECT_GT(o.duration, TimeModel{}.navigation_overhead + 2.0);
+  EXPECT_LT(o.duration, TimeModel{}.navigation_overhead + 15.0);
+  // The goal was turned to face the table's edge.
+  EXPECT_NEAR(o.goal.theta, kPi / 2, 1e-12);
+  EXPECT_EQ(o.goal.x, 0.1);
+  EXPECT_EQ(o.goal.y, -0.45);
+}
+
+// The robot drives to its goal and stops near it, not on it, and believes it stands elsewhere
+// again: three poses, all within a few standard deviations of each other.
+TEST(Scenario, RecordsTheGoalThePoseReachedAndTheBelief) {
+  ScenarioRunner runner(testing::one_table_room());
+  const NavigationNoise n;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    ScenarioInput in = in_front(Arm::Left);
+    in.seed = seed;
+    const ScenarioOutcome o = runner.run(in);
+    ASSERT_NE(o.reason, Reason::Blocked);
+    const double off = distance({o.reached.x, o.reached.y}, {o.goal.x, o.goal.y});
+    EXPECT_GT(off, 1e-6) << "seed " << seed;
+    EXPECT_LT(off, 0.15);
+    const double wrong = distance({o.belief.pose.x, o.belief.pose.y}, {o.reached.x, o.reached.y});
+    EXPECT_GT(wrong, 1e-6);
+    EXPECT_LT(wrong, 5 * n.localisation_along);
+    EXPECT_GT(o.belief.covariance[0], 0);
+    EXPECT_GT(o.belief.covariance[2], 0);
+  }
+}
+
+TEST(Scenario, StartsFromTheGivenStart) {
+  ScenarioRunner runner(testing::one_table_room());
+  ScenarioInput in = in_front(Arm::Left);
+  const ScenarioOutcome from_world_start = runner.run(in);
+  in.start = Pose2{-1.0, -1.4, 0};  // further away: a longer drive
+  const ScenarioOutcome further = runner.run(in);
+  EXPECT_GT(further.duration, from_world_start.duration + 1.0);
+  in.start = Pose2{0, 0.4, 0};  // inside the table
+  EXPECT_EQ(runner.run(in).reason, Reason::Blocked);
 }
 
 TEST(Scenario, AWrongEstimateMissesTheTrueCup) {

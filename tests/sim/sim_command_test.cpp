@@ -70,17 +70,19 @@ TEST(SimCommand, SweepWritesPngAndCsv) {
   const auto dir = std::filesystem::temp_directory_path() / "arplan-sim-command-test";
   std::filesystem::create_directories(dir);
   const std::string png = (dir / "map.png").string(), csv = (dir / "map.csv").string();
-  const CommandRun r = run({"sweep", "--world", testing::kitchen_path(), "--cup", "-0.2,0.1",
-                            "--arm", "right", "--png", png, "--csv", csv, "--extent", "0.5"});
+  const CommandRun r =
+      run({"sweep", "--world", testing::kitchen_path(), "--cup", "-0.2,0.1", "--arm", "right",
+           "--png", png, "--csv", csv, "--extent", "0.5", "--episodes", "3"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("cells"), 1600);
+  EXPECT_EQ(j.at("episodes"), 3);
   EXPECT_GT(j.at("successes").get<int>(), 0);
   EXPECT_GT(std::filesystem::file_size(png), 1000u);
   std::ifstream in(csv);
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header, "x,y,success,reason");
+  EXPECT_EQ(header, "x,y,rate,successes,episodes,reason");
   // Not a terminal: no progress bar on the error stream.
   EXPECT_EQ(r.err, "");
   std::filesystem::remove_all(dir);

@@ -34,6 +34,8 @@ TEST(Sweep, ParallelEpisodesGiveTheSequentialMap) {
   ASSERT_EQ(one.outcome.size(), 40u * 40u);
   EXPECT_EQ(one.outcome, two.outcome);
   EXPECT_EQ(one.outcome, five.outcome);
+  EXPECT_EQ(one.succeeded, two.succeeded);
+  EXPECT_EQ(one.succeeded, five.succeeded);
   EXPECT_EQ(five.threads, 5);
   // The offset estimate makes some cells miss, so the seeds were exercised.
   EXPECT_GT(std::count(one.outcome.begin(), one.outcome.end(), Reason::MissedObject), 0);
@@ -43,6 +45,8 @@ TEST(Sweep, ParallelEpisodesGiveTheSequentialMap) {
 TEST(Sweep, ADifferentSeedChangesOnlyTheNoisyCells) {
   const WorldSpec w = testing::one_table_room();
   SweepRequest a = noisy_request(2), b = noisy_request(2);
+  // Without navigation's errors only the grasp's execution noise depends on the seed.
+  a.noise = b.noise = NavigationNoise::none();
   b.seed = 78;
   const SuccessMap ma = sweep_success_map(w, a), mb = sweep_success_map(w, b);
   EXPECT_NE(ma.outcome, mb.outcome);
@@ -51,6 +55,37 @@ TEST(Sweep, ADifferentSeedChangesOnlyTheNoisyCells) {
       EXPECT_TRUE(ma.outcome[i] == Reason::MissedObject || mb.outcome[i] == Reason::MissedObject);
     }
   }
+}
+
+// Each cell's rate is over several episodes that each navigate from the start and stop
+// somewhere else near the cell: cells at the edge of the success region get rates between 0
+// and 1, and more episodes give finer rates.
+TEST(Sweep, EachCellGetsTheSuccessRateOfItsEpisodes) {
+  const WorldSpec w = testing::one_table_room();
+  SweepRequest rq = noisy_request(2);
+  rq.estimate_offset = {0, 0};
+  rq.episodes = 8;
+  const SuccessMap m = sweep_success_map(w, rq);
+  EXPECT_EQ(m.episodes, 8);
+  int partial = 0, full = 0, total = 0;
+  for (int iy = 0; iy < m.ny; ++iy) {
+    for (int ix = 0; ix < m.nx; ++ix) {
+      const double r = m.rate(ix, iy);
+      ASSERT_GE(r, 0.0);
+      ASSERT_LE(r, 1.0);
+      partial += r > 0 && r < 1;
+      full += r == 1;
+      total += m.succeeded[static_cast<size_t>(iy) * m.nx + ix];
+      // A cell that never failed has no failure to show.
+      if (r == 1) EXPECT_EQ(m.at(ix, iy), Reason::None);
+      if (r < 1) EXPECT_NE(m.at(ix, iy), Reason::None);
+    }
+  }
+  EXPECT_GT(full, 10);
+  EXPECT_GT(partial, 20);
+  EXPECT_EQ(total, m.successes());
+  rq.episodes = 0;
+  EXPECT_THROW(sweep_success_map(w, rq), std::invalid_argument);
 }
 
 TEST(Sweep, ReportsProgressUpToTheTotal) {
@@ -68,9 +103,9 @@ TEST(Sweep, CsvHasOneLinePerCell) {
   const SuccessMap m = sweep_success_map(testing::one_table_room(), noisy_request(2));
   const std::string csv = success_map_csv(m);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 1600);
-  EXPECT_EQ(csv.rfind("x,y,success,reason\n", 0), 0u);
-  EXPECT_NE(csv.find(",1,\n"), std::string::npos);
-  EXPECT_NE(csv.find(",0,blocked\n"), std::string::npos);
+  EXPECT_EQ(csv.rfind("x,y,rate,successes,episodes,reason\n", 0), 0u);
+  EXPECT_NE(csv.find(",1.0000,5,5,\n"), std::string::npos);
+  EXPECT_NE(csv.find(",0.0000,0,5,blocked\n"), std::string::npos);
 }
 
 TEST(Sweep, BadRequestsAreRefused) {
@@ -115,7 +150,7 @@ TEST(Pictures, TheSuccessColourShowsWhereTheRobotCanGrasp) {
   const SuccessMap m = sweep_success_map(w, noisy_request(2));
   const RasterImage img = render_world(w, w.robot_start, {{0, -1.2}, {0.5, -0.5}});
   EXPECT_GT(img.width(), 100);
-  // A rendered success cell carries the success colour.
+  // A rendered cell whose every episode succeeded carries the success colour.
   const RasterImage map = render_success_map(w, m);
   const Rgb ok = outcome_colour(Reason::None);
   int green = 0;
@@ -125,7 +160,26 @@ TEST(Pictures, TheSuccessColourShowsWhereTheRobotCanGrasp) {
       green += p.r == ok.r && p.g == ok.g && p.b == ok.b;
     }
   }
-  EXPECT_GT(green, m.successes() * 8 * 8 / 2);
+  const int always = static_cast<int>(std::count(m.succeeded.begin(), m.succeeded.end(), 5));
+  EXPECT_GT(always, 0);
+  EXPECT_GT(green, always * 8 * 8 / 2);
+}
+
+// A cell is shaded from its failure's colour towards green by its success rate.
+TEST(Pictures, ACellsShadeIsItsSuccessRate) {
+  SuccessMap m;
+  m.nx = 3;
+  m.ny = 1;
+  m.episodes = 4;
+  m.succeeded = {0, 2, 4};
+  m.outcome = {Reason::IkFailure, Reason::IkFailure, Reason::None};
+  const Rgb fail = outcome_colour(Reason::IkFailure), ok = outcome_colour(Reason::None);
+  const Rgb none = rate_colour(m, 0, 0), half = rate_colour(m, 1, 0), all = rate_colour(m, 2, 0);
+  EXPECT_EQ(none.g, fail.g);
+  EXPECT_EQ(all.g, ok.g);
+  EXPECT_NEAR(half.r, (fail.r + ok.r) / 2.0, 1.0);
+  EXPECT_NEAR(half.g, (fail.g + ok.g) / 2.0, 1.0);
+  EXPECT_NEAR(half.b, (fail.b + ok.b) / 2.0, 1.0);
 }
 
 }  // namespace

@@ -84,7 +84,9 @@ TEST(TimeModel, TwoCupsTakeAboutThirtyTwoSecondsFromOnePlace) {
 }
 
 TEST(TimeModel, NavigationChargesOverheadTurnsAndDistance) {
-  SimWorld w(testing::one_table_room(), 1);
+  // Without arrival errors, so each leg is exactly the one asked for.
+  SimWorld w(testing::one_table_room(), 1, RobotSpec{}, TimeModel{}, PerceptionModel{},
+             NavigationNoise::none());
   const TimeModel& tm = w.time_model();
   // Straight ahead along the heading the robot already has: overhead plus distance only.
   const Pose2 start = w.robot_pose();
