@@ -24,7 +24,8 @@ double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// Episodes from random base positions in front of the table, as the learning layer samples them.
+// Episodes from random base goals in front of the table, as the learning layer samples them: each
+// navigates from the kitchen's start in its south-west corner, then reaches and grasps.
 double episodes_per_second(const WorldSpec& world, int n, bool reachable_only, int* successes) {
   ScenarioRunner runner(world);
   std::mt19937_64 rng(1);
@@ -127,17 +128,28 @@ int main() {
     const double build = seconds_since(t0);
     const int runs = 20;
     NavPlan plan;
+    // Two starts a cell apart in turn, so every plan computes its wave afresh.
     t0 = Clock::now();
-    for (int i = 0; i < runs; ++i) plan = grid.plan({-4.4, -4.4}, {4.4, 4.4}, true, true);
+    for (int i = 0; i < runs; ++i)
+      plan = grid.plan({-4.4 + 0.05 * (i % 2), -4.4}, {4.4, 4.4}, true, true);
     const double each = seconds_since(t0) / runs;
+    // One start, many goals, as a sweep's episodes: the wave is kept, each goal only descends it.
+    grid.plan({-4.4, -4.4}, {4.4, 4.4}, true, true);
+    const int goals = 2000;
+    t0 = Clock::now();
+    for (int i = 0; i < goals; ++i)
+      plan = grid.plan({-4.4, -4.4}, {4.4 - 0.001 * i, 4.4 - 0.0005 * i}, true, true);
+    const double again = seconds_since(t0) / goals;
     std::printf("10 x 10 m map at 5 cm (%d x %d cells), 1 thread of %u cores:\n", grid.width(),
                 grid.height(), cores);
     std::printf("  inflated grid built with FCL once per world: %.1f ms\n", build * 1e3);
     std::printf(
         "  wavefront plan corner to corner:              %.2f ms (%s, %.2f m, %zu legs)   "
-        "target <= 10 ms  %s\n\n",
+        "target <= 10 ms  %s\n",
         each * 1e3, reason_name(plan.reason), plan.length, plan.waypoints.size() - 1,
         each <= 0.010 ? "met" : "MISSED");
+    std::printf("  another goal from the same start (wave kept): %.3f ms (%.0fx faster)\n\n",
+                again * 1e3, each / again);
   }
 
   {
@@ -148,11 +160,13 @@ int main() {
     const SuccessMap all = sweep_success_map(kitchen, rq);
     rq.threads = 1;
     const SuccessMap one = sweep_success_map(kitchen, rq);
-    std::printf("full sweep, %d cells at 2.5 cm:\n", all.nx * all.ny);
+    std::printf("full sweep, %d cells at 2.5 cm, %d episodes each:\n", all.nx * all.ny,
+                all.episodes);
     std::printf("  %u threads: %.3f s   1 thread: %.3f s (%.2fx)   target <= 5 s on 2 cores  %s\n",
                 cores, all.seconds, one.seconds, one.seconds / all.seconds,
                 all.seconds <= 5 ? "met" : "MISSED");
-    std::printf("  same map either way: %s\n", all.outcome == one.outcome ? "yes" : "NO");
+    std::printf("  same map either way: %s\n",
+                all.outcome == one.outcome && all.succeeded == one.succeeded ? "yes" : "NO");
   }
   return 0;
 }
