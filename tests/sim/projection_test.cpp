@@ -170,5 +170,18 @@ TEST(Projection, RobotPoseIsTheBeliefWithItsCovariance) {
   EXPECT_EQ(l.print(l.eval("(value *robot-pose-covariance*)")), "(0.0 0.0 0.0)");
 }
 
+// The robot stops near its goal, so its belief is never exactly there; a second at-location
+// for the place it last arrived at does not drive again.
+TEST(Projection, AtLocationDoesNotDriveAgainToTheGoalItLastArrivedAt) {
+  Projector p(3);
+  Interpreter& l = p.lisp;
+  l.eval(
+      "(top-level (let* ((?cup (perceive (an object (type cup) (name cup-1))))"
+      "                  (place (a location (to reach) (object ?cup) (arm :left))))"
+      "  (at-location place nil) (at-location place nil)))");
+  EXPECT_EQ(l.print(l.eval("(length (force-ll (prolog '(task-goal ?t (achieve (robot-at ?p))))))")),
+            "1");
+}
+
 }  // namespace
 }  // namespace arplan::sim
