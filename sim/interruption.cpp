@@ -53,7 +53,11 @@ WorldState state_at(const SimWorld& w, const std::vector<Keyframe>& frames, doub
   WorldState s = a.state;
   s.robot = between(a.state.robot, b.state.robot, f);
   // Part-way through a motion the robot knows where it is; errors come with arrival.
-  if (!same(s.robot, a.state.robot)) s.belief = {s.robot};
+  if (f >= 1) {
+    s.belief = b.state.belief;
+  } else if (!same(s.robot, a.state.robot)) {
+    s.belief = {s.robot};
+  }
   for (Arm arm : {Arm::Left, Arm::Right}) {
     const int i = static_cast<int>(arm);
     s.arms[i].q = between(a.state.arms[i].q, b.state.arms[i].q, f);
