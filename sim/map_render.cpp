@@ -194,7 +194,8 @@ RasterImage render_success_map(const WorldSpec& w, const SuccessMap& m) {
   img.text(v.left, 14, title, kInk, 2);
   int lx = v.left + plot_w + 20, ly = v.top + 4;
   const Reason shown[] = {Reason::None,         Reason::IkFailure, Reason::Collision,
-                          Reason::MissedObject, Reason::Blocked,   Reason::OutOfBounds};
+                          Reason::MissedObject, Reason::Blocked,   Reason::OutOfBounds,
+                          Reason::NoPath};
   for (Reason r : shown) {
     const int n = static_cast<int>(std::count(m.outcome.begin(), m.outcome.end(), r));
     img.fill_rect(lx, ly, lx + 16, ly + 16, outcome_colour(r));
