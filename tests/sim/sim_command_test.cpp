@@ -36,6 +36,28 @@ TEST(SimCommand, ScenarioPrintsOneJsonResult) {
   EXPECT_EQ(j.at("arm"), "left");
 }
 
+// The episode drives from the start: its goal, the pose it really reached and its belief,
+// with the belief's covariance, are in the result, and a start the base cannot stand at is an
+// error naming the option.
+TEST(SimCommand, ScenarioReportsTheGoalThePoseReachedAndTheBelief) {
+  const CommandRun r =
+      run({"scenario", "--world", testing::kitchen_path(), "--robot", "-0.15,-0.45", "--start",
+           "1.5,-1.8,0", "--cup", "-0.2,0.1", "--arm", "left", "--seed", "3"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("goal").at("x"), -0.15);
+  EXPECT_NE(j.at("reached").at("x"), -0.15);
+  EXPECT_NE(j.at("belief").at("x"), j.at("reached").at("x"));
+  EXPECT_EQ(j.at("belief_covariance").size(), 3u);
+  EXPECT_GT(j.at("belief_covariance")[0].get<double>(), 0);
+  const CommandRun bad = run({"scenario", "--world", testing::kitchen_path(), "--robot",
+                              "-0.15,-0.45", "--start", "-0.2,0.3", "--cup", "-0.2,0.1"});
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_EQ(bad.err,
+            "sim scenario: --start -0.2,0.3: the start (-0.2, 0.3) would stand inside "
+            "'table-1'\n");
+}
+
 TEST(SimCommand, ScenarioReportsAFailureAsAResultNotAnError) {
   // A pose the base can stand at, too far from the cup for the arm.
   const CommandRun r = run({"scenario", "--world", testing::kitchen_path(), "--robot", "-0.2,-0.9",
