@@ -191,9 +191,9 @@ Plot render_success_map(const WorldSpec& w, const SuccessMap& m, const RobotSpec
                    Reason::Blocked, Reason::NoPath, Reason::OutOfBounds}) {
     const auto n = std::count(m.outcome.begin(), m.outcome.end(), r);
     if (n == 0 && r != Reason::None) continue;
-    legend.push_back(
-        {std::string(r == Reason::None ? "success" : reason_name(r)) + "  " + std::to_string(n),
-         outcome_colour(r), false});
+    legend.push_back({std::string(r == Reason::None ? "all succeeded" : reason_name(r)) + "  " +
+                          std::to_string(n),
+                      outcome_colour(r), false});
   }
   legend.push_back({"table", colours::table_wood, false});
   Vec2 at;
