@@ -25,7 +25,9 @@ draw::Plot render_success_map(const WorldSpec& world, const SuccessMap& map,
 // The colour a cell of the given outcome is painted in the success map.
 draw::Colour outcome_colour(Reason r);
 
-// The colour of one cell of the map: the one place that decides how a cell is painted.
+// The colour of one cell of the map: the one place that decides how a cell is painted. From
+// the colour of its most frequent failure (none failed: green) towards green in proportion to
+// its success rate.
 draw::Colour cell_colour(const SuccessMap& map, int ix, int iy);
 
 }  // namespace arplan::sim

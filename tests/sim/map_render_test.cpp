@@ -6,6 +6,7 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "sim_test_worlds.hpp"
@@ -61,7 +62,9 @@ TEST(Pictures, EachSuccessCellShowsTheSuccessColour) {
   TempDir dir;
   const WorldSpec w = testing::one_table_room();
   const SuccessMap m = sweep_success_map(w, small_request());
-  ASSERT_GT(m.successes(), 10);
+  // The cells where every episode succeeded.
+  const auto always = std::count(m.succeeded.begin(), m.succeeded.end(), m.episodes);
+  ASSERT_GT(always, 10);
   const draw::Plot plot = render_success_map(w, m);
   const std::string png = (dir.path / "map.png").string();
   plot.save(png);
@@ -81,19 +84,26 @@ TEST(Pictures, EachSuccessCellShowsTheSuccessColour) {
     }
   }
   // The robot's translucent footprint covers a few of the successes.
-  EXPECT_GT(shown, m.successes() * 3 / 4);
+  EXPECT_GT(shown, always * 3 / 4);
   EXPECT_EQ(wrong, 0);
 }
 
-TEST(Pictures, CellColourIsTheOutcomesColour) {
-  const WorldSpec w = testing::one_table_room();
-  const SuccessMap m = sweep_success_map(w, small_request());
-  for (int i = 0; i < m.nx; ++i) {
-    const draw::Colour c = cell_colour(m, i, i), want = outcome_colour(m.at(i, i));
-    EXPECT_EQ(c.r, want.r);
-    EXPECT_EQ(c.g, want.g);
-    EXPECT_EQ(c.b, want.b);
-  }
+// A cell is shaded from its most frequent failure's colour towards green by its success rate.
+TEST(Pictures, CellColourIsItsSuccessRate) {
+  SuccessMap m;
+  m.nx = 3;
+  m.ny = 1;
+  m.episodes = 4;
+  m.succeeded = {0, 2, 4};
+  m.outcome = {Reason::IkFailure, Reason::IkFailure, Reason::None};
+  const draw::Colour fail = outcome_colour(Reason::IkFailure), ok = outcome_colour(Reason::None);
+  const draw::Colour none = cell_colour(m, 0, 0), half = cell_colour(m, 1, 0);
+  const draw::Colour all = cell_colour(m, 2, 0);
+  EXPECT_DOUBLE_EQ(none.g, fail.g);
+  EXPECT_DOUBLE_EQ(all.g, ok.g);
+  EXPECT_DOUBLE_EQ(half.r, (fail.r + ok.r) / 2);
+  EXPECT_DOUBLE_EQ(half.g, (fail.g + ok.g) / 2);
+  EXPECT_DOUBLE_EQ(half.b, (fail.b + ok.b) / 2);
   EXPECT_NE(outcome_colour(Reason::None).g, outcome_colour(Reason::Collision).g);
 }
 
