@@ -1,5 +1,5 @@
 // The stages of `rpl learn` in one process, each beside its peer: collecting the episodes of
-// both arms against the simulator's own sweep (the raw episode rate of the same scenario code),
+// both arms against the simulator's own sweep (the episode rate of the same scenario code),
 // and fitting both GSMs against libsvm's training alone on the same data. Wall and CPU time over
 // several runs: the median with the range.
 #include <algorithm>
@@ -76,13 +76,16 @@ int main(int argc, char** argv) {
   const int episodes = static_cast<int>(sets[0].episodes.size() + sets[1].episodes.size());
   sim::SweepRequest sweep;
   sweep.cup = {-0.15, 0.2};
-  int cells = 0;
-  const Timing peer_sweep = time_runs(
-      runs, [&] { cells = static_cast<int>(sim::sweep_success_map(world, sweep).outcome.size()); });
+  long sweep_episodes = 0;
+  const Timing peer_sweep = time_runs(runs, [&] {
+    const sim::SuccessMap map = sim::sweep_success_map(world, sweep);
+    sweep_episodes = static_cast<long>(map.nx) * map.ny * map.episodes;
+  });
   print("collect both arms' episodes", collect);
   print("peer: rpl sim sweep's grid, same scenario", peer_sweep);
-  const double rate = episodes / collect.wall.median, peer_rate = cells / peer_sweep.wall.median;
-  std::printf("  episodes/s %.0f vs the sweep's %.0f cells/s: ratio %.2f\n", rate, peer_rate,
+  const double rate = episodes / collect.wall.median,
+               peer_rate = sweep_episodes / peer_sweep.wall.median;
+  std::printf("  episodes/s %.0f vs the sweep's %.0f: ratio %.2f\n", rate, peer_rate,
               rate / peer_rate);
 
   GsmLearningOptions options;
