@@ -21,7 +21,7 @@ target_include_directories(rpl PRIVATE ${EDITLINE_INCLUDE})
 target_link_libraries(rpl PRIVATE ${EDITLINE_LIBRARY})
 target_link_libraries(rpl PRIVATE ${CMAKE_DL_LIBS})
 if(ARPLAN_BUILD_SIM)
-  add_dependencies(rpl arplan_sim_module)
+  add_dependencies(rpl arplan_sim_module arplan_learn_module)
   # World files for `rpl arplace --world`: plain parsing, no simulator (sim/CMakeLists.txt).
   target_link_libraries(rpl PRIVATE arplan_world)
   target_compile_definitions(rpl PRIVATE ARPLAN_HAVE_WORLD_FILES=1)

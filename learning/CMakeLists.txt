@@ -3,6 +3,18 @@
 find_package(Eigen3 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 
+# The shipped models (learning/models/, made by `rpl learn`) are compiled in as strings.
+set(SHIPPED_MODELS_CPP ${CMAKE_CURRENT_BINARY_DIR}/shipped_models_text.cpp)
+add_custom_command(
+  OUTPUT ${SHIPPED_MODELS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DLEFT=${CMAKE_CURRENT_SOURCE_DIR}/models/left.gsm.json
+          -DRIGHT=${CMAKE_CURRENT_SOURCE_DIR}/models/right.gsm.json -DOUTPUT=${SHIPPED_MODELS_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_models.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/models/left.gsm.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/models/right.gsm.json
+          ${CMAKE_CURRENT_SOURCE_DIR}/embed_models.cmake
+  COMMENT "Embedding the shipped GSMs")
+
 add_library(arplan_arplace STATIC
   arplace.cpp
   atomic_file.cpp
@@ -13,10 +25,56 @@ add_library(arplan_arplace STATIC
   map_merging.cpp
   pose_convolution.cpp
   probability_map.cpp
+  shipped_models.cpp
+  ${SHIPPED_MODELS_CPP}
 )
 set_target_properties(arplan_arplace PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(arplan_arplace PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(arplan_arplace PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+
+# The offline half collects experience in the simulator and fits a GSM (SVMs through libsvm, the
+# PDM through Eigen); rpl runs it inside its loadable learning module.
+if(ARPLAN_BUILD_SIM)
+  find_path(LIBSVM_INCLUDE libsvm/svm.h REQUIRED)
+  find_library(LIBSVM_LIBRARY svm REQUIRED)
+  find_package(Simbody CONFIG REQUIRED)
+  find_package(fcl CONFIG REQUIRED)
+  find_package(ccd CONFIG REQUIRED)
+  find_package(Threads REQUIRED)
+
+  add_library(arplan_learning_offline_objects OBJECT
+    episodes.cpp
+    experience.cpp
+    gsm_learning.cpp
+    learn_command.cpp
+    learning_report.cpp
+    marching_squares.cpp
+    point_distribution_model.cpp
+    svm_classifier.cpp
+  )
+  set_target_properties(arplan_learning_offline_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(arplan_learning_offline_objects PUBLIC ${PROJECT_SOURCE_DIR}
+                             PRIVATE ${LIBSVM_INCLUDE})
+  target_link_libraries(arplan_learning_offline_objects PUBLIC Eigen3::Eigen)
+
+  # For the tests, benchmarks and C++ hosts.
+  add_library(arplan_learning_offline STATIC $<TARGET_OBJECTS:arplan_learning_offline_objects>)
+  target_include_directories(arplan_learning_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+  target_link_libraries(arplan_learning_offline PUBLIC arplan_arplace arplan_sim Eigen3::Eigen
+                        ${LIBSVM_LIBRARY})
+
+  # Loaded by `rpl learn` with dlopen (learn_module.hpp): the simulator's objects, the offline
+  # half's and the GSM file code in one module, so rpl's start-up loads none of them. As with the
+  # simulator module, the runtime's symbols resolve against the rpl executable.
+  add_library(arplan_learn_module MODULE learn_module.cpp
+              $<TARGET_OBJECTS:arplan_learning_offline_objects>
+              $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>)
+  target_include_directories(arplan_learn_module PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(arplan_learn_module PRIVATE arplan_arplace Eigen3::Eigen ${LIBSVM_LIBRARY}
+                        arplan_draw ${Simbody_LIBRARIES} fcl ccd Threads::Threads)
+  set_target_properties(arplan_learn_module PROPERTIES
+    PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/arplan)
+endif()
 
 # ARPLACE in the plan language: the Lisp functions, the location resolver and the Prolog
 # predicate optimized-action-location, over the online half (arplan_arplace). Never the

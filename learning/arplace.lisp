@@ -13,12 +13,10 @@
 (defvar *arplace-allow-extrapolation* nil
   "When true, an object outside a GSM's training range gets a map with a warning, not an error.")
 
-;; The robot's pose covariance (xx xy yy) as localisation reports it, from the traced fluent
-;; *robot-pose-covariance* when the plan layer has one; nil (no uncertainty) otherwise.
+;; The robot's pose covariance (xx xy yy) as localisation reports it (the plan layer's traced
+;; fluent *robot-pose-covariance*, set by navigation); nil, no uncertainty, before any.
 (defun %robot-pose-covariance ()
-  (when (boundp '*robot-pose-covariance*)
-    (let ((c (symbol-value '*robot-pose-covariance*)))
-      (if (fluent-p c) (value c) c))))
+  (value *robot-pose-covariance*))
 
 (defun %arplace-options ()
   (list :planes *supporting-planes* :robot-covariance (%robot-pose-covariance)

@@ -164,12 +164,10 @@ TEST_F(ArplaceLisp, ReconsiderMovesOnlyWhenTheNewBeliefSaysSo) {
   EXPECT_EQ(eval("(reconsider-location fixed '(5.0 5.0 0.0))"), "nil");
 }
 
-TEST_F(ArplaceLisp, RobotPoseCovarianceWhenBound) {
+TEST_F(ArplaceLisp, RobotPoseCovarianceBlursTheMap) {
   lisp->eval("(defvar ?cup (perceived 'cup-1 -0.2 0.1))");
   const double sharp = number("(arplace-probability (arplace ?cup :arm :left) 0.2 -0.45)");
-  lisp->eval(
-      "(defvar *robot-pose-covariance* (make-fluent :name 'robot-pose-covariance "
-      ":value '(0.01 0.0 0.01)))");
+  lisp->eval("(setf (value *robot-pose-covariance*) '(0.01 0.0 0.01))");
   const double blurred = number("(arplace-probability (arplace ?cup :arm :left) 0.2 -0.45)");
   EXPECT_EQ(sharp, 1.0);
   EXPECT_LT(blurred, 1.0);
