@@ -67,13 +67,20 @@ arm each: two values, the product map and the list of arms, one per object, in o
 ;;; It declines (so well-in-reach answers) when *location-strategy* is :fixed, and when no
 ;;; supporting planes are known (*supporting-planes* is nil: no world, so no table to place the
 ;;; map by). An object off every known table, a bad covariance or a missing GSM is a
-;;; designator-error naming the cause. The designator it resolves records in its data
+;;; designator-error naming the cause. An object a little outside a GSM's training range (the
+;;; perceived position of a cup near the table's edge) gets an extrapolated map, with its
+;;; warning on *error-output*, while *arplace-resolver-extrapolates* is true (the default): a
+;;; plan should not fail its pick-up over a centimetre of perception noise; nil makes it a
+;;; designator-error like the others. The designator it resolves records in its data
 ;;; (:probability P :arms ((OBJECT ARM) ...)): the best pose's probability of success and which
 ;;; arm grasps which object; location-arms and location-probability read them from any
 ;;; designator of its chain.
 
 (defvar *arplace-solution-samples* 10
   "How many sampled poses follow the best one among an ARPLACE location's solutions.")
+
+(defvar *arplace-resolver-extrapolates* t
+  "When true, the resolver maps an object outside a GSM's training range, with a warning.")
 
 (defvar *arplace-reconsider-fraction* 0.8
   "Least commitment: after a closer look, the robot moves again when the new map gives the
@@ -82,8 +89,21 @@ pose it reached less than this fraction of the new map's best probability.")
 (defun %location-objects (d)
   (mapcar #'second (remove-if-not (lambda (p) (eq (first p) 'object)) (desig-props d))))
 
-;; The map and arm assignment for location designator D, or nil when ARPLACE does not apply.
+;; The map and arm assignment for location designator D, or nil when ARPLACE does not apply;
+;; a map that cannot be made is a designator-error.
 (defun %location-arplace (d)
+  (handler-case
+      (let ((*arplace-allow-extrapolation*
+              (or *arplace-allow-extrapolation* *arplace-resolver-extrapolates*)))
+        (let ((found (%location-arplace-1 d)))
+          (when found
+            (dolist (w (arplace-warnings (first found)))
+              (format *error-output* "warning: ARPLACE for ~a: ~a~%" (designator-summary d) w)))
+          found))
+    (error (e)
+      (error 'designator-error :designator d :reason (format nil "ARPLACE: ~a" e)))))
+
+(defun %location-arplace-1 (d)
   (let ((objects (%location-objects d)))
     (when (and (eq *location-strategy* :arplace)
                *supporting-planes*
@@ -98,10 +118,7 @@ pose it reached less than this fraction of the new map's best probability.")
             (list map (list (list (first objects) (arplace-arm map)))))))))
 
 (defun %arplace-resolver (d)
-  (let ((found (handler-case (%location-arplace d)
-                 (error (e)
-                   (error 'designator-error :designator d
-                          :reason (format nil "ARPLACE: ~a" e))))))
+  (let ((found (%location-arplace d)))
     (when found
       (destructuring-bind (map arms) found
         (multiple-value-bind (best probability) (arplace-best map)

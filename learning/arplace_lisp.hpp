@@ -34,7 +34,8 @@ auto with_lisp_errors(Ctx& cx, const char* who, F f) -> decltype(f()) {
   try {
     return f();
   } catch (const std::exception& e) {  // ArplaceError, GsmError, the map's argument errors
-    message = std::string(who) + ": " + e.what();
+    const std::string what = e.what(), prefix = std::string(who) + ": ";
+    message = what.rfind(prefix, 0) == 0 ? what : prefix + what;  // the online half's own prefix
   }
   simple_error(cx, message);  // outside the handler: signalling may run Lisp handlers
 }
