@@ -164,7 +164,18 @@ GsmLearning learn_gsm(const ExperienceSet& experience, const GsmLearningOptions&
     h.row(i) = shape_vector(out.positions[i].aligned).transpose();
     t.row(i) = out.positions[i].cup.transpose();
   }
-  out.pdm = fit_pdm(h, o.energy);
+  out.pdm = fit_pdm(h, o.energy, o.min_modes);
+  if (const PointDistributionModel by_energy = fit_pdm(h, o.energy);
+      by_energy.modes.cols() < out.pdm.modes.cols()) {
+    char note[200];
+    std::snprintf(note, sizeof note,
+                  "%d mode(s) hold %.1f %% of the energy, above the %.0f %% rule; %d kept, one per "
+                  "task parameter, holding %.1f %%",
+                  static_cast<int>(by_energy.modes.cols()), 100 * by_energy.energy_kept,
+                  100 * o.energy, static_cast<int>(out.pdm.modes.cols()),
+                  100 * out.pdm.energy_kept);
+    stats.notes.push_back(note);
+  }
 
   Gsm& g = out.gsm;
   g.robot = o.robot;

@@ -24,7 +24,11 @@ struct GsmLearningOptions {
   double grid_margin = 0.05;  // beyond the episodes' base positions
   double test_fraction = 0.33;
   uint64_t split_seed = 1;  // which episodes are held out for the test error
-  double energy = 0.95;     // the PDM keeps the fewest modes holding this share
+  double energy = 0.95;     // the PDM keeps the fewest modes holding this share...
+  // ...but no fewer than the task has parameters (the cup's x and y), or W could not express
+  // both: in the kitchen, sliding along the edge alone holds 96 % of the energy, and a single
+  // mode would make a deeper cup's boundary the same as a shallow one's.
+  int min_modes = 2;
 };
 
 // One training position, in the table-edge frame.

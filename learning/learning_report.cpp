@@ -22,7 +22,7 @@ std::string statistics_report(const LearningStats& s, int kept_modes) {
   row("episodes per position", std::to_string(s.episodes_per_position), "350");
   row("SVM error, 66/33 split", percent(s.svm_test_error), "5 %");
   row("SVM error, on the training data", percent(s.svm_training_error), "3 %");
-  row("PDM modes kept (>= 95 % energy)", std::to_string(kept_modes), "2");
+  row("PDM modes kept (>= 95 %, >= 2)", std::to_string(kept_modes), "2");
   row("energy in the kept modes", percent(s.energy_kept), "96 %");
   double total = 0;
   for (double e : s.eigenvalues) total += e;

@@ -86,7 +86,7 @@ std::vector<Eigen::Vector2d> shape_points(const Eigen::VectorXd& shape) {
   return out;
 }
 
-PointDistributionModel fit_pdm(const Eigen::MatrixXd& h, double energy) {
+PointDistributionModel fit_pdm(const Eigen::MatrixXd& h, double energy, int min_modes) {
   if (h.rows() < 2) throw std::invalid_argument("a PDM needs at least two shapes");
   PointDistributionModel pdm;
   pdm.mean = h.colwise().mean().transpose();
@@ -102,6 +102,11 @@ PointDistributionModel fit_pdm(const Eigen::MatrixXd& h, double energy) {
   double held = 0;
   if (total > 0) {
     while (kept < pdm.eigenvalues.size() && held < energy * total) held += pdm.eigenvalues[kept++];
+    // Modes beyond the shapes' rank would be noise, so the minimum stops there.
+    while (kept < min_modes && kept < pdm.eigenvalues.size() &&
+           pdm.eigenvalues[kept] > 1e-12 * total) {
+      held += pdm.eigenvalues[kept++];
+    }
   } else {
     kept = 1;  // identical shapes: one (empty) mode keeps the model's form
   }

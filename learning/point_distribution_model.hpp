@@ -38,8 +38,9 @@ struct PointDistributionModel {
 };
 
 // The PDM of the rows of `h` (K shapes), keeping the fewest modes whose eigenvalues hold at least
-// `energy` of the total. Throws std::invalid_argument for fewer than two shapes.
-PointDistributionModel fit_pdm(const Eigen::MatrixXd& h, double energy = 0.95);
+// `energy` of the total, and at least `min_modes` while the shapes still vary along them.
+// Throws std::invalid_argument for fewer than two shapes.
+PointDistributionModel fit_pdm(const Eigen::MatrixXd& h, double energy = 0.95, int min_modes = 1);
 
 // W (3 x k) minimising |[1 T] W - B| by least squares; T is K x 2, B is K x k.
 Eigen::MatrixXd fit_task_mapping(const Eigen::MatrixXd& t, const Eigen::MatrixXd& b);

@@ -79,6 +79,12 @@ TEST(PointDistributionModel, RecoversKnownModesAndEnergies) {
   const PointDistributionModel one = fit_pdm(h, 0.85);
   ASSERT_EQ(one.modes.cols(), 1);
   EXPECT_NEAR(one.energy_kept, 0.9, 1e-9);
+  // A minimum of two modes keeps the second even where the energy rule would stop, but never
+  // a third: the shapes do not vary beyond two directions.
+  const PointDistributionModel two = fit_pdm(h, 0.85, 2);
+  ASSERT_EQ(two.modes.cols(), 2);
+  EXPECT_NEAR(two.energy_kept, 1, 1e-12);
+  EXPECT_EQ(fit_pdm(h, 0.85, 3).modes.cols(), 2);
 }
 
 TEST(PointDistributionModel, TaskMappingRecoversALinearRelationExactly) {
