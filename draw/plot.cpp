@@ -167,6 +167,51 @@ cairo_status_t write_to(void* closure, const unsigned char* data, unsigned int l
 
 using SurfacePtr = std::shared_ptr<cairo_surface_t>;
 
+// Renders a page of w x h pixels with `render` and writes it to `path`: PNG or SVG by the
+// extension, beside the target and renamed over it, so the file is whole or not there at all.
+void write_page(const std::string& path, int w, int h,
+                const std::function<void(cairo_t*)>& render) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".png" && ext != ".svg") {
+    throw DrawError(path + ": cannot tell the picture's type from '" + ext +
+                    "'; expected .png or .svg");
+  }
+  const std::string tmp = temporary_beside(path);
+  std::FILE* file = std::fopen(tmp.c_str(), "wb");
+  if (file == nullptr) throw DrawError("cannot write " + path + ": " + std::strerror(errno));
+  Output out{file};
+  cairo_status_t status;
+  if (ext == ".png") {
+    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
+    cairo_t* cr = cairo_create(s);
+    render(cr);
+    status = cairo_status(cr);
+    cairo_destroy(cr);
+    if (status == CAIRO_STATUS_SUCCESS)
+      status = cairo_surface_write_to_png_stream(s, write_to, &out);
+    cairo_surface_destroy(s);
+  } else {
+    cairo_surface_t* s = cairo_svg_surface_create_for_stream(write_to, &out, w, h);
+    cairo_t* cr = cairo_create(s);
+    render(cr);
+    status = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_finish(s);
+    if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+  }
+  const int write_errno = errno;
+  const bool closed = std::fclose(file) == 0;
+  if (status != CAIRO_STATUS_SUCCESS || !out.ok || !closed ||
+      std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = status != CAIRO_STATUS_SUCCESS && !(status == CAIRO_STATUS_WRITE_ERROR)
+                                ? cairo_status_to_string(status)
+                                : std::strerror(out.ok && closed ? errno : write_errno);
+    std::remove(tmp.c_str());
+    throw DrawError("cannot write " + path + ": " + why);
+  }
+}
+
 }  // namespace
 
 struct Plot::Impl {
@@ -568,46 +613,51 @@ void Plot::note(const std::string& text) { impl_->notes.push_back(text); }
 Point Plot::to_pixel(Point data) const { return impl_->frame().px(data); }
 
 void Plot::save(const std::string& path) const {
-  const std::string ext = lower_extension(path);
-  if (ext != ".png" && ext != ".svg") {
-    throw DrawError(path + ": cannot tell the picture's type from '" + ext +
-                    "'; expected .png or .svg");
+  write_page(path, impl_->parts.width, impl_->parts.height,
+             [this](cairo_t* cr) { impl_->render(cr); });
+}
+
+PlotRow::PlotRow(std::vector<Plot> plots) : plots_(std::move(plots)) {
+  if (plots_.empty()) throw DrawError("a row of plots needs at least one plot");
+}
+
+int PlotRow::width() const {
+  int w = 0;
+  for (const Plot& p : plots_) w += p.width();
+  return w;
+}
+
+int PlotRow::height() const {
+  int h = 0;
+  for (const Plot& p : plots_) h = std::max(h, p.height());
+  return h;
+}
+
+Point PlotRow::to_pixel(size_t i, Point data) const {
+  double left = 0;
+  for (size_t k = 0; k < i && k < plots_.size(); ++k) left += plots_[k].width();
+  const Point p = plot(i).to_pixel(data);
+  return {left + p.x, p.y};
+}
+
+void PlotRow::save(const std::string& path) const {
+  if (width() > kMaxPage) {
+    throw DrawError("a row of plots must be at most " + std::to_string(kMaxPage) + " pixels wide");
   }
-  const std::string tmp = temporary_beside(path);
-  std::FILE* file = std::fopen(tmp.c_str(), "wb");
-  if (file == nullptr) throw DrawError("cannot write " + path + ": " + std::strerror(errno));
-  Output out{file};
-  const int w = impl_->parts.width, h = impl_->parts.height;
-  cairo_status_t status;
-  if (ext == ".png") {
-    cairo_surface_t* s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, w, h);
-    cairo_t* cr = cairo_create(s);
-    impl_->render(cr);
-    status = cairo_status(cr);
-    cairo_destroy(cr);
-    if (status == CAIRO_STATUS_SUCCESS)
-      status = cairo_surface_write_to_png_stream(s, write_to, &out);
-    cairo_surface_destroy(s);
-  } else {
-    cairo_surface_t* s = cairo_svg_surface_create_for_stream(write_to, &out, w, h);
-    cairo_t* cr = cairo_create(s);
-    impl_->render(cr);
-    status = cairo_status(cr);
-    cairo_destroy(cr);
-    cairo_surface_finish(s);
-    if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(s);
-    cairo_surface_destroy(s);
-  }
-  const int write_errno = errno;
-  const bool closed = std::fclose(file) == 0;
-  if (status != CAIRO_STATUS_SUCCESS || !out.ok || !closed ||
-      std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = status != CAIRO_STATUS_SUCCESS && !(status == CAIRO_STATUS_WRITE_ERROR)
-                                ? cairo_status_to_string(status)
-                                : std::strerror(out.ok && closed ? errno : write_errno);
-    std::remove(tmp.c_str());
-    throw DrawError("cannot write " + path + ": " + why);
-  }
+  write_page(path, width(), height(), [this](cairo_t* cr) {
+    set_colour(cr, colours::white);
+    cairo_paint(cr);
+    double left = 0;
+    for (const Plot& p : plots_) {
+      cairo_save(cr);
+      cairo_translate(cr, left, 0);
+      cairo_rectangle(cr, 0, 0, p.width(), p.height());
+      cairo_clip(cr);
+      p.impl_->render(cr);
+      cairo_restore(cr);
+      left += p.width();
+    }
+  });
 }
 
 }  // namespace arplan::draw

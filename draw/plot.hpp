@@ -134,8 +134,29 @@ class Plot {
   void save(const std::string& path) const;
 
  private:
+  friend class PlotRow;
   struct Impl;
   Impl* impl_;
+};
+
+// Several plots side by side on one page, their tops aligned, e.g. the maps of each arm and
+// their product. Each keeps its own layout; when one scale serves them all, give only the last
+// a colour bar. The page is as wide as the plots together and as tall as the tallest.
+class PlotRow {
+ public:
+  explicit PlotRow(std::vector<Plot> plots);  // DrawError when there are none
+
+  int width() const;
+  int height() const;
+  size_t size() const { return plots_.size(); }
+  const Plot& plot(size_t i) const { return plots_.at(i); }
+  // Where a data point of plot `i` lands on the page, in pixels from its top-left corner.
+  Point to_pixel(size_t i, Point data) const;
+  // As Plot::save: PNG or SVG by the extension, whole or not at all.
+  void save(const std::string& path) const;
+
+ private:
+  std::vector<Plot> plots_;
 };
 
 }  // namespace arplan::draw

@@ -271,5 +271,33 @@ TEST(BadInput, IsADrawErrorNamingWhatIsWrong) {
   }
 }
 
+TEST(PlotRow, PutsThePlotsSideBySideOnOnePage) {
+  TempDir dir("arplan-draw-row");
+  std::vector<Plot> plots;
+  plots.emplace_back(200, 150, Range{0, 1}, Range{0, 1});
+  plots.emplace_back(260, 180, Range{0, 1}, Range{0, 1});
+  plots[0].rectangle({0.5, 0.5}, 0, 0.5, 0.5, {true, colours::red, false, {}});
+  plots[1].rectangle({0.5, 0.5}, 0, 0.5, 0.5, {true, colours::blue, false, {}});
+  const PlotRow row(std::move(plots));
+  EXPECT_EQ(row.width(), 460);
+  EXPECT_EQ(row.height(), 180);
+  const Point left = row.to_pixel(0, {0.5, 0.5}), right = row.to_pixel(1, {0.5, 0.5});
+  EXPECT_LT(left.x, 200);
+  EXPECT_GT(right.x, 200);
+  EXPECT_DOUBLE_EQ(right.x, 200 + row.plot(1).to_pixel({0.5, 0.5}).x);
+  row.save(dir.file("row.png"));
+  const Png png(dir.file("row.png"));
+  ASSERT_TRUE(png.ok());
+  EXPECT_EQ(png.width(), 460);
+  EXPECT_EQ(png.height(), 180);
+  expect_colour(png.at(left), colours::red, "left plot");
+  expect_colour(png.at(right), colours::blue, "right plot");
+  expect_colour(png.at({100, 170}), colours::white, "below the shorter plot");
+  row.save(dir.file("row.svg"));
+  EXPECT_NE(read_all(dir.file("row.svg")).find("<svg"), std::string::npos);
+  EXPECT_THROW(row.save(dir.file("row.gif")), DrawError);
+  EXPECT_THROW(PlotRow({}), DrawError);
+}
+
 }  // namespace
 }  // namespace arplan::draw
