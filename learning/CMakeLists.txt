@@ -17,3 +17,14 @@ add_library(arplan_arplace STATIC
 set_target_properties(arplan_arplace PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(arplan_arplace PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(arplan_arplace PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+
+# The learning layer's pictures (the paper's Fig. 2, 4, 5, 6 and 8), drawn with arplan_draw. It
+# needs no simulator, so it builds with ARPLAN_BUILD_SIM=OFF.
+add_library(arplan_learning_pictures STATIC
+  arplace_picture.cpp
+  boundary_picture.cpp
+  mode_picture.cpp
+  picture_marks.cpp
+)
+set_target_properties(arplan_learning_pictures PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(arplan_learning_pictures PUBLIC arplan_arplace arplan_draw)

@@ -12,3 +12,15 @@ add_executable(learning_tests
 target_link_libraries(learning_tests PRIVATE arplan_arplace GTest::gtest_main)
 target_include_directories(learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(learning_tests DISCOVERY_TIMEOUT 60)
+
+# The learning layer's pictures, read back with Cairo; separate so the suite above stays
+# Eigen and JSON only.
+add_executable(learning_picture_tests
+  arplace_picture_test.cpp
+  boundary_picture_test.cpp
+  mode_picture_test.cpp
+)
+target_link_libraries(learning_picture_tests PRIVATE arplan_learning_pictures PkgConfig::CAIRO
+  GTest::gtest_main)
+target_include_directories(learning_picture_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(learning_picture_tests DISCOVERY_TIMEOUT 60)
