@@ -64,6 +64,12 @@ void draw_map(draw::Plot& p, const ProbabilityMap& m, const MapScene& scene,
     cup(p, c.position, c.radius);
     if (!c.covariance.isZero()) two_sigma_ellipse(p, c.position, c.covariance);
   }
+  // Labels last, so that no ellipse or table crosses them.
+  for (const CupMark& c : scene.cups) {
+    if (c.label.empty()) continue;
+    const Eigen::Vector2d at = c.position + Eigen::Vector2d(c.radius + 0.02, c.radius);
+    p.text(point(at), c.label, 11, kInk);
+  }
   if (best_marked(m, o)) robot(p, m.argmax().position, m.heading, o.robot_radius);
   if (!side) return;
   p.colour_bar("probability of a successful grasp");

@@ -21,6 +21,7 @@ struct CupMark {
   double radius = 0.04;
   // The belief's covariance; drawn as its 2-sigma ellipse unless it is zero.
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Zero();
+  std::string label;  // e.g. "cup 1", written beside the cup when not empty
 };
 
 // What stands around the map, in the map's (world) frame.

@@ -108,6 +108,27 @@ TEST(ArplacePicture, DrawsTheTableTheCupAndItsTwoSigmaEllipseToScale) {
   EXPECT_FALSE(png.near(p.to_pixel({0.5, 0.2}), kEllipse, 3, 60)) << "beyond 2 sigma in x";
 }
 
+TEST(ArplacePicture, WritesACupsLabelBesideIt) {
+  PictureDir dir("arplan-arplace-picture-label");
+  MapScene scene = kitchen_scene();
+  scene.cups[0].covariance.setZero();
+  const draw::Plot plain = arplace_picture(ramp_map(), scene);
+  scene.cups[0].label = "cup 1";
+  const draw::Plot labelled = arplace_picture(ramp_map(), scene);
+  plain.save(dir.file("plain.png"));
+  labelled.save(dir.file("labelled.png"));
+  const Png a(dir.file("plain.png")), b(dir.file("labelled.png"));
+  // Ink right of the cup, a glyph's height above its centre, only where there is a label.
+  int ink_plain = 0, ink_labelled = 0;
+  for (double dx = 0.07; dx < 0.2; dx += 0.01) {
+    const draw::Point at = labelled.to_pixel({0.2 + dx, 0.2 + 0.06});
+    ink_plain += a.near(at, kInk, 2, 60);
+    ink_labelled += b.near(at, kInk, 2, 60);
+  }
+  EXPECT_EQ(ink_plain, 0);
+  EXPECT_GE(ink_labelled, 3);
+}
+
 TEST(ArplacePicture, KeepsAMetreAsLongAcrossAsUp) {
   const draw::Plot p = arplace_picture(ramp_map(), kitchen_scene());
   const draw::Point o = p.to_pixel({0, 0}), x = p.to_pixel({1, 0}), y = p.to_pixel({0, 1});
