@@ -4,19 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace arplan::learning {
 
 namespace {
 
 using namespace pictures;
-
-std::string format(const char* f, double a, double b = 0, double c = 0) {
-  char s[160];
-  std::snprintf(s, sizeof s, f, a, b, c);
-  return s;
-}
 
 draw::Range x_range(const ProbabilityMap& m) {
   const double lo = m.origin().x() - m.resolution() / 2;

@@ -3,7 +3,6 @@
 #include "learning/boundary_picture.hpp"
 
 #include <algorithm>
-#include <cstdio>
 
 #include "learning/picture_marks.hpp"
 
@@ -15,12 +14,6 @@ using namespace pictures;
 
 // Failures outnumber successes many times over, so they are drawn lighter and under them.
 constexpr draw::Colour kSuccess{0.10, 0.62, 0.20, 0.85}, kFailure{0.84, 0.15, 0.16, 0.45};
-
-std::string format(const char* f, double a, double b = 0, double c = 0) {
-  char s[160];
-  std::snprintf(s, sizeof s, f, a, b, c);
-  return s;
-}
 
 std::vector<int> shown_positions(const std::vector<TrainingBoundary>& positions,
                                  const BoundaryPictureOptions& o) {
@@ -46,12 +39,6 @@ void check_position(const TrainingBoundary& b, int i, bool aligned) {
   if (aligned && b.aligned.empty()) {
     throw draw::DrawError(format("boundary picture: position %.0f has no aligned points", i));
   }
-}
-
-std::vector<draw::Point> closed(const std::vector<Eigen::Vector2d>& v) {
-  std::vector<draw::Point> p = points(v);
-  p.push_back(p.front());
-  return p;
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include "learning/mode_picture.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <numeric>
 
 #include "learning/picture_marks.hpp"
@@ -13,12 +12,6 @@ namespace arplan::learning {
 namespace {
 
 using namespace pictures;
-
-std::string format(const char* f, double a, double b = 0, double c = 0) {
-  char s[160];
-  std::snprintf(s, sizeof s, f, a, b, c);
-  return s;
-}
 
 void check_gsm(const Gsm& g) {
   const int n = 2 * kBoundaryPoints;
@@ -37,12 +30,6 @@ void check_gsm(const Gsm& g) {
 std::vector<Eigen::Vector2d> shape_points(const Eigen::VectorXd& h) {
   std::vector<Eigen::Vector2d> p(kBoundaryPoints);
   for (int i = 0; i < kBoundaryPoints; ++i) p[i] = {h[i], h[kBoundaryPoints + i]};
-  return p;
-}
-
-std::vector<draw::Point> closed(const std::vector<Eigen::Vector2d>& v) {
-  std::vector<draw::Point> p = points(v);
-  p.push_back(p.front());
   return p;
 }
 

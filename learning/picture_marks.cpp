@@ -18,6 +18,18 @@ std::vector<draw::Point> points(const std::vector<Eigen::Vector2d>& v) {
   return out;
 }
 
+std::vector<draw::Point> closed(const std::vector<Eigen::Vector2d>& v) {
+  std::vector<draw::Point> p = points(v);
+  p.push_back(p.front());
+  return p;
+}
+
+std::string format(const char* f, double a, double b, double c) {
+  char s[160];
+  std::snprintf(s, sizeof s, f, a, b, c);
+  return s;
+}
+
 void table(draw::Plot& plot, const TableGeometry& t, double alpha) {
   draw::Colour wood = draw::colours::table_wood;
   wood.a = alpha;
@@ -105,10 +117,8 @@ Extent extent_of(const std::vector<Eigen::Vector2d>& v, double margin) {
 draw::Plot equal_aspect_page(draw::Range x, draw::Range y, double data_width,
                              const std::function<void(draw::Plot&)>& draw) {
   if (!(data_width >= 16 && data_width <= 8000)) {
-    char s[96];
-    std::snprintf(s, sizeof s, "a picture's data must be 16 to 8000 pixels across, not %.0f",
-                  data_width);
-    throw draw::DrawError(s);
+    throw draw::DrawError(
+        format("a picture's data must be 16 to 8000 pixels across, not %.0f", data_width));
   }
   constexpr int kTall = 16000;  // so that the width, not the height, sets the scale
   const int guess = static_cast<int>(std::ceil(data_width)) + 400;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "draw/plot.hpp"
@@ -18,6 +19,10 @@ inline constexpr double kRobotRadius = 0.26;  // the B21r's base, metres
 
 inline draw::Point point(const Eigen::Vector2d& v) { return {v.x(), v.y()}; }
 std::vector<draw::Point> points(const std::vector<Eigen::Vector2d>& v);
+// The points of a closed outline, the first repeated at the end, for a polyline.
+std::vector<draw::Point> closed(const std::vector<Eigen::Vector2d>& v);
+// printf into a string, for labels and notes (up to three numbers).
+std::string format(const char* f, double a, double b = 0, double c = 0);
 
 // The table's top, translucent by `alpha` so that a map under it stays visible.
 void table(draw::Plot& plot, const TableGeometry& t, double alpha = 1.0);
