@@ -28,3 +28,15 @@ if(ARPLAN_BUILD_SIM)
   target_compile_definitions(learning_offline_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(learning_offline_tests DISCOVERY_TIMEOUT 60)
 endif()
+
+# The learning layer's pictures, read back with Cairo; separate so the suite above stays
+# Eigen and JSON only.
+add_executable(learning_picture_tests
+  arplace_picture_test.cpp
+  boundary_picture_test.cpp
+  mode_picture_test.cpp
+)
+target_link_libraries(learning_picture_tests PRIVATE arplan_learning_pictures PkgConfig::CAIRO
+  GTest::gtest_main)
+target_include_directories(learning_picture_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(learning_picture_tests DISCOVERY_TIMEOUT 60)
