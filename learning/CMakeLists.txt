@@ -7,12 +7,15 @@ add_library(arplan_arplace STATIC
   arplace.cpp
   atomic_file.cpp
   coverage_grid.cpp
+  fixed_offset.cpp
   geometry.cpp
   gsm.cpp
   gsm_file.cpp
+  joint_distance.cpp
   map_merging.cpp
   pose_convolution.cpp
   probability_map.cpp
+  statistics.cpp
 )
 set_target_properties(arplan_arplace PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(arplan_arplace PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -3,8 +3,10 @@ add_executable(learning_tests
   arplace_test.cpp
   convolution_test.cpp
   coverage_grid_test.cpp
+  experiment_statistics_test.cpp
   geometry_test.cpp
   gsm_file_test.cpp
+  joint_distance_test.cpp
   merging_test.cpp
   online_api_example_test.cpp
   probability_map_test.cpp
