@@ -67,6 +67,15 @@ TableEdgeFrame nearest_edge_frame(const TableGeometry& table, const Eigen::Vecto
   return frame;
 }
 
+TableEdgeFrame front_edge_frame(const TableGeometry& table) {
+  const Eigen::Matrix2d r = yaw_rotation(table.yaw);
+  TableEdgeFrame frame;
+  frame.origin = table.centre + r * Eigen::Vector2d(0, -table.width / 2);
+  frame.along = r * Eigen::Vector2d(1, 0);
+  frame.half_length = table.length / 2;
+  return frame;
+}
+
 bool on_table_top(const TableGeometry& table, const Eigen::Vector2d& point, double margin) {
   const Eigen::Vector2d p = yaw_rotation(table.yaw).transpose() * (point - table.centre);
   return std::abs(p.x()) <= table.length / 2 - margin &&

@@ -203,6 +203,10 @@ std::string gsm_json(const Gsm& g) {
         {"mode_correlation", s.mode_correlation},
         {"notes", s.notes}}},
   };
+  if (g.has_fixed_offset) {
+    doc["fixed_offset"] = {{"offset", pair_json(g.fixed_offset)},
+                           {"success_rate", g.fixed_offset_success_rate}};
+  }
   return doc.dump(1) + "\n";
 }
 
@@ -262,6 +266,14 @@ Gsm parse_gsm(std::string_view text, const std::string& source) {
   g.t_min = r.pair(doc, "t_min", "t_min");
   g.t_max = r.pair(doc, "t_max", "t_max");
   if ((g.t_min.array() > g.t_max.array()).any()) r.fail("t_min", "exceeds t_max");
+  if (doc.contains("fixed_offset")) {
+    const json& f = r.object(doc, "fixed_offset", "fixed_offset");
+    g.has_fixed_offset = true;
+    g.fixed_offset = r.pair(f, "offset", "fixed_offset.offset");
+    g.fixed_offset_success_rate = r.number(f, "success_rate", "fixed_offset.success_rate");
+    if (!(g.fixed_offset_success_rate >= 0 && g.fixed_offset_success_rate <= 1))
+      r.fail("fixed_offset.success_rate", "expected a rate from 0 to 1");
+  }
   g.stats = read_stats(r, r.object(doc, "stats", "stats"));
   return g;
 }

@@ -4,25 +4,13 @@
 
 namespace arplan::learning {
 
-namespace {
-
-// The edge on the table's own -y side: the kitchen table's front edge, which the shipped GSMs
-// were learned at.
-TableEdgeFrame front_edge(const TableGeometry& t) {
-  const Eigen::Vector2d along(std::cos(t.yaw), std::sin(t.yaw));
-  const Eigen::Vector2d inward(-along.y(), along.x());
-  return nearest_edge_frame(t, t.centre - inward * (t.width / 2 - 0.01));
-}
-
-}  // namespace
-
 std::vector<JointDistanceRow> joint_distance_experiment(const Gsm& left, const Gsm& right,
                                                         const JointDistanceRequest& rq) {
   std::vector<double> distances = rq.distances;
   if (distances.empty()) {
     for (int cm = 20; cm <= 60; cm += 5) distances.push_back(cm / 100.0);
   }
-  const TableEdgeFrame edge = front_edge(rq.table);
+  const TableEdgeFrame edge = front_edge_frame(rq.table);
   std::vector<JointDistanceRow> rows;
   for (double d : distances) {
     JointDistanceRow row;

@@ -121,7 +121,12 @@ Colour outcome_colour(Reason r) {
   }
 }
 
-Colour cell_colour(const SuccessMap& map, int ix, int iy) { return outcome_colour(map.at(ix, iy)); }
+Colour cell_colour(const SuccessMap& map, int ix, int iy) {
+  const Colour ok = outcome_colour(Reason::None), failed = outcome_colour(map.at(ix, iy));
+  const double f = map.rate(ix, iy);
+  auto mix = [f](double a, double b) { return a + f * (b - a); };
+  return {mix(failed.r, ok.r), mix(failed.g, ok.g), mix(failed.b, ok.b)};
+}
 
 Plot render_world(const WorldSpec& w, const Pose2& start, const std::vector<Vec2>& path,
                   const RobotSpec& spec) {
@@ -186,9 +191,9 @@ Plot render_success_map(const WorldSpec& w, const SuccessMap& m, const RobotSpec
                    Reason::Blocked, Reason::NoPath, Reason::OutOfBounds}) {
     const auto n = std::count(m.outcome.begin(), m.outcome.end(), r);
     if (n == 0 && r != Reason::None) continue;
-    legend.push_back(
-        {std::string(r == Reason::None ? "success" : reason_name(r)) + "  " + std::to_string(n),
-         outcome_colour(r), false});
+    legend.push_back({std::string(r == Reason::None ? "all succeeded" : reason_name(r)) + "  " +
+                          std::to_string(n),
+                      outcome_colour(r), false});
   }
   legend.push_back({"table", colours::table_wood, false});
   Vec2 at;
@@ -201,6 +206,8 @@ Plot render_success_map(const WorldSpec& w, const SuccessMap& m, const RobotSpec
   plot.note(format("cell %.1f cm, %.0f cells", m.cell * 100, m.nx * m.ny));
   plot.note(format("%.0f threads, %.2f s", m.threads, m.seconds));
   plot.note("the robot faces the table edge");
+  plot.note("shade: success rate of " + std::to_string(m.episodes) + " episodes,");
+  plot.note("from the failure's colour to green");
   plot.fit_height();
   return plot;
 }

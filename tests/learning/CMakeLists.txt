@@ -3,7 +3,6 @@ add_executable(learning_tests
   arplace_test.cpp
   convolution_test.cpp
   coverage_grid_test.cpp
-  experiment_statistics_test.cpp
   geometry_test.cpp
   gsm_file_test.cpp
   joint_distance_test.cpp
@@ -14,3 +13,20 @@ add_executable(learning_tests
 target_link_libraries(learning_tests PRIVATE arplan_arplace GTest::gtest_main)
 target_include_directories(learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(learning_tests DISCOVERY_TIMEOUT 60)
+
+# The offline half: contours, the PDM, the experience CSV, `rpl learn`, a small real run, and
+# the shipped models re-learned.
+if(ARPLAN_BUILD_SIM)
+  add_executable(learning_offline_tests
+    marching_squares_test.cpp
+    point_distribution_model_test.cpp
+    experience_csv_test.cpp
+    experiment_statistics_test.cpp
+    gsm_learning_test.cpp
+    learn_command_test.cpp
+    shipped_models_test.cpp
+  )
+  target_link_libraries(learning_offline_tests PRIVATE arplan_learning_offline GTest::gtest_main)
+  target_compile_definitions(learning_offline_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(learning_offline_tests DISCOVERY_TIMEOUT 60)
+endif()
