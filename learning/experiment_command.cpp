@@ -110,7 +110,10 @@ RobotPoseDistribution robot_pose_error(const sim::WorldSpec& world, const Eigen:
 
 std::string fixed(double v, int decimals) {
   char t[48];
-  std::snprintf(t, sizeof t, "%.*f", decimals, v);
+  std::snprintf(t, sizeof t, "%.*f", decimals, v + 0.0);  // + 0.0: no "-0.000"
+  if (std::string(t).find_first_not_of("-0.") == std::string::npos && t[0] == '-') {
+    return t + 1;
+  }
   return t;
 }
 

@@ -24,7 +24,7 @@ void plot_joint_distance(const std::vector<JointDistanceRow>& rows, double thres
     lo = std::min(lo, r.distance * 100);
     hi = std::max(hi, r.distance * 100);
   }
-  draw::Plot plot(720, 480, {lo - 2.5, hi + 2.5}, {0, 1.05});
+  draw::Plot plot(900, 480, {lo - 2.5, hi + 2.5}, {0, 1.05});
   plot.title("Best joint place for two cups, one in each hand");
   plot.x_label("distance between the cups (cm)");
   plot.y_label("probability of grasping both");
@@ -43,7 +43,7 @@ void plot_joint_distance(const std::vector<JointDistanceRow>& rows, double thres
 void plot_pla4man_vs_fixed(const std::vector<Pla4manLevel>& levels, const std::string& path) {
   double hi = 1;
   for (const Pla4manLevel& l : levels) hi = std::max(hi, l.sigma * 100);
-  draw::Plot plot(720, 480, {-0.5, hi + 0.5}, {0, 1.1});
+  draw::Plot plot(900, 480, {-0.5, hi + 0.5}, {0, 1.1});
   plot.title("PLA4MAN versus FIXED under cup-pose uncertainty");
   plot.x_label("standard deviation of the cup's observed position (cm)");
   plot.y_label("grasp success rate");
@@ -59,7 +59,8 @@ void plot_pla4man_vs_fixed(const std::vector<Pla4manLevel>& levels, const std::s
   plot.markers(fixed_offset, draw::Marker::Square, draw::colours::orange, 7);
   for (const Pla4manLevel& l : levels) {
     const double top = std::max(l.pla4man_rate(), l.fixed_rate());
-    plot.text({l.sigma * 100 - 0.3, std::min(top + 0.04, 1.06)}, "p = " + fixed(l.p_value, 3), 10);
+    const std::string p = l.p_value < 0.001 ? "p < 0.001" : "p = " + fixed(l.p_value, 3);
+    plot.text({l.sigma * 100 - 0.3, std::min(top + 0.04, 1.06)}, p, 10);
   }
   plot.legend({{"PLA4MAN (best pose of the ARPLACE)", draw::colours::green, true},
                {"FIXED (one best offset)", draw::colours::orange, true}});

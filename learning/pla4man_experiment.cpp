@@ -25,14 +25,27 @@ struct EpisodeResult {
   bool pla4man = false, fixed = false;
 };
 
+// The cup as the closer look from `goal` sees it: the perception model's noise, tangential and
+// (larger) radial, at the range from the base to the cup.
+Eigen::Vector2d closer_look(const sim::PerceptionModel& m, const Eigen::Vector2d& goal,
+                            const Eigen::Vector2d& truth, std::mt19937_64& rng) {
+  const Eigen::Vector2d ray = truth - goal;
+  const double range = ray.norm();
+  const Eigen::Vector2d radial = range > 1e-9 ? Eigen::Vector2d(ray / range) : Eigen::Vector2d(1, 0);
+  const Eigen::Vector2d tangential(-radial.y(), radial.x());
+  const double sigma = m.sigma_at_zero + m.sigma_per_metre * range;
+  std::normal_distribution<double> normal;
+  return truth + sigma * normal(rng) * tangential + m.radial_factor * sigma * normal(rng) * radial;
+}
+
 sim::ScenarioInput scenario_input(const Eigen::Vector2d& goal, double heading,
-                                  const Eigen::Vector2d& truth, const Eigen::Vector2d& observed,
+                                  const Eigen::Vector2d& truth, const Eigen::Vector2d& estimate,
                                   Arm arm, uint64_t seed) {
   sim::ScenarioInput in;
   in.goal = {goal.x(), goal.y(), heading};
   in.face_table = false;
   in.cup_true = {truth.x(), truth.y()};
-  in.cup_estimate = {observed.x(), observed.y()};
+  in.cup_estimate = {estimate.x(), estimate.y()};
   in.arm = arm == Arm::Left ? sim::Arm::Left : sim::Arm::Right;
   in.seed = seed;
   return in;
@@ -100,13 +113,18 @@ std::vector<Pla4manLevel> pla4man_vs_fixed(const sim::WorldSpec& world, const Gs
         const TableEdgeFrame edge = nearest_edge_frame(table, observed);
         const Eigen::Vector2d fixed_goal = edge.to_world(edge.to_local(observed) + rq.fixed_offset);
 
+        // Each method's closer look comes from a stream of its own, seeded alike.
+        std::mt19937_64 look_pla4man(seed ^ 0x5eed), look_fixed(seed ^ 0x5eed);
+        const Eigen::Vector2d seen_pla4man =
+            closer_look(rq.perception, best.position, truth, look_pla4man);
+        const Eigen::Vector2d seen_fixed = closer_look(rq.perception, fixed_goal, truth, look_fixed);
         EpisodeResult& r = results[i];
         r.pla4man = runner
-                        .run(scenario_input(best.position, place.map.heading, truth, observed,
+                        .run(scenario_input(best.position, place.map.heading, truth, seen_pla4man,
                                             rq.arm, seed))
                         .success;
         r.fixed = runner
-                      .run(scenario_input(fixed_goal, edge.facing_heading(), truth, observed,
+                      .run(scenario_input(fixed_goal, edge.facing_heading(), truth, seen_fixed,
                                           rq.arm, seed))
                       .success;
         done.fetch_add(1);

@@ -1,8 +1,10 @@
 // The paper's Fig. 10: PLA4MAN against FIXED under growing uncertainty about the cup's pose.
 // Each episode draws an observed cup position around the true one; PLA4MAN drives to the best
 // pose of the ARPLACE computed from that observation and its covariance, FIXED to the observed
-// position plus its one best offset; then both grasp the true cup in the simulator, from the
-// same seed, so the methods differ only in where they stand.
+// position plus its one best offset. From where it stopped, each takes the closer look that
+// entity-picked-up takes (the perception model's noise at that range) and grasps the true cup
+// in the simulator. Both use the same seed, so the methods differ only in where they stand:
+// whether the true cup is in reach from there.
 #pragma once
 
 #include <Eigen/Core>
@@ -11,6 +13,7 @@
 #include <vector>
 
 #include "learning/arplace.hpp"
+#include "sim/perception_model.hpp"
 #include "sim/world_spec.hpp"
 
 namespace arplan::learning {
@@ -22,6 +25,7 @@ struct Pla4manRequest {
   Arm arm = Arm::Left;
   Eigen::Vector2d fixed_offset{0, 0};  // FIXED's base offset from the cup, table-edge frame
   RobotPoseDistribution robot;         // the robot's pose belief error, for the ARPLACE
+  sim::PerceptionModel perception;     // the closer look's noise
   int samples = 100;
   uint64_t seed = 1;
   int threads = 0;  // 0: every core
