@@ -22,6 +22,7 @@ add_library(arplan_arplace STATIC
   geometry.cpp
   gsm.cpp
   gsm_file.cpp
+  joint_distance.cpp
   map_merging.cpp
   pose_convolution.cpp
   probability_map.cpp
@@ -45,11 +46,17 @@ if(ARPLAN_BUILD_SIM)
   add_library(arplan_learning_offline_objects OBJECT
     episodes.cpp
     experience.cpp
+    experiment_command.cpp
+    experiment_plots.cpp
+    fixed_offset.cpp
     gsm_learning.cpp
     learn_command.cpp
     learning_report.cpp
     marching_squares.cpp
+    pla4man_experiment.cpp
     point_distribution_model.cpp
+    sim_geometry.cpp
+    statistics.cpp
     svm_classifier.cpp
   )
   set_target_properties(arplan_learning_offline_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -60,7 +67,7 @@ if(ARPLAN_BUILD_SIM)
   # For the tests, benchmarks and C++ hosts.
   add_library(arplan_learning_offline STATIC $<TARGET_OBJECTS:arplan_learning_offline_objects>)
   target_include_directories(arplan_learning_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-  target_link_libraries(arplan_learning_offline PUBLIC arplan_arplace arplan_sim Eigen3::Eigen
+  target_link_libraries(arplan_learning_offline PUBLIC arplan_arplace arplan_sim arplan_draw Eigen3::Eigen
                         ${LIBSVM_LIBRARY})
 
   # Loaded by `rpl learn` with dlopen (learn_module.hpp): the simulator's objects, the offline

@@ -10,6 +10,7 @@
 #include <memory>
 #include <thread>
 
+#include "learning/sim_geometry.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sweep.hpp"
 
@@ -51,9 +52,7 @@ TrainingSetup training_setup(const sim::WorldSpec& world, const std::string& nam
   TrainingSetup s;
   s.world = world.name;
   s.position_set = set->name;
-  s.table = {table->name,       {table->pose.x, table->pose.y},
-             table->pose.theta, table->length,
-             table->width,      table->height};
+  s.table = table_geometry(*table);
   for (const sim::Vec2& p : set->positions) s.cups.emplace_back(p.x, p.y);
   s.frame = nearest_edge_frame(s.table, s.cups.front());
   for (size_t i = 1; i < s.cups.size(); ++i) {

@@ -39,6 +39,10 @@ struct TableEdgeFrame {
   double half_length = 0.8;
 };
 
+// The frame of the table's front edge, on its own -y side (the kitchen's, where the shipped
+// GSMs were learned).
+TableEdgeFrame front_edge_frame(const TableGeometry& table);
+
 // The frame of the edge of `table` nearest to `point` (a cup on the table top).
 TableEdgeFrame nearest_edge_frame(const TableGeometry& table, const Eigen::Vector2d& point);
 

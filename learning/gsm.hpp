@@ -47,6 +47,12 @@ struct Gsm {
   Eigen::MatrixXd modes;    // 40 x k: the kept eigenvectors of H's covariance, by eigenvalue
   Eigen::MatrixXd weights;  // 3 x k: b = ([1 tx ty] W)^T
   Eigen::Vector2d t_min{0, 0}, t_max{0, 0};  // the training range of T (cup, edge frame)
+  // The FIXED baseline learned from the same experience: the one base offset from the cup (edge
+  // frame) with the best overall success, and that success rate (learning/fixed_offset.hpp).
+  // Optional in the file; absent, `has_fixed_offset` is false.
+  bool has_fixed_offset = false;
+  Eigen::Vector2d fixed_offset{0, 0};
+  double fixed_offset_success_rate = 0;
   LearningStats stats;
 
   int kept_modes() const { return static_cast<int>(modes.cols()); }

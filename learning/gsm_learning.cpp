@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <random>
 
+#include "learning/fixed_offset.hpp"
+
 namespace arplan::learning {
 
 namespace {
@@ -185,6 +187,14 @@ GsmLearning learn_gsm(const ExperienceSet& experience, const GsmLearningOptions&
   g.mean = out.pdm.mean;
   g.modes = out.pdm.modes;
   g.weights = fit_task_mapping(t, out.pdm.weights);
+  std::vector<OffsetSample> offsets;
+  for (const Episode& e : experience.episodes) {
+    offsets.push_back({e.robot_edge - e.cup_edge, e.success});
+  }
+  const FixedOffset fixed = best_fixed_offset(offsets);
+  g.has_fixed_offset = true;
+  g.fixed_offset = fixed.offset;
+  g.fixed_offset_success_rate = fixed.success_rate;
   g.t_min = t.colwise().minCoeff().transpose();
   g.t_max = t.colwise().maxCoeff().transpose();
 

@@ -12,10 +12,13 @@ namespace arplan::learning {
 
 // What the module offers its loader; the loader checks `version` before using the rest.
 struct LearnModule {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
   int version;
   // `rpl learn ...` (see learn_command.hpp).
   int (*run_command)(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+  // `rpl experiment ...` (see experiment_command.hpp).
+  int (*run_experiment)(const std::vector<std::string>& args, std::ostream& out,
+                        std::ostream& err);
 };
 
 }  // namespace arplan::learning

@@ -5,6 +5,7 @@ add_executable(learning_tests
   coverage_grid_test.cpp
   geometry_test.cpp
   gsm_file_test.cpp
+  joint_distance_test.cpp
   merging_test.cpp
   online_api_example_test.cpp
   probability_map_test.cpp
@@ -20,6 +21,7 @@ if(ARPLAN_BUILD_SIM)
     marching_squares_test.cpp
     point_distribution_model_test.cpp
     experience_csv_test.cpp
+    experiment_statistics_test.cpp
     gsm_learning_test.cpp
     learn_command_test.cpp
     shipped_models_test.cpp
