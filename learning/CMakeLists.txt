@@ -43,6 +43,17 @@ if(ARPLAN_BUILD_SIM)
   find_package(ccd CONFIG REQUIRED)
   find_package(Threads REQUIRED)
 
+  # The world the shipped models were learned in, compiled in: the experiments' default world.
+  set(SHIPPED_WORLD_CPP ${CMAKE_CURRENT_BINARY_DIR}/shipped_world_text.cpp)
+  add_custom_command(
+    OUTPUT ${SHIPPED_WORLD_CPP}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl
+            -DOUTPUT=${SHIPPED_WORLD_CPP} -DNAME=kShippedModelsWorld
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_lisp.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl
+            ${CMAKE_CURRENT_SOURCE_DIR}/embed_lisp.cmake
+    COMMENT "Embedding the shipped models' world")
+
   add_library(arplan_learning_offline_objects OBJECT
     episodes.cpp
     experience.cpp
@@ -57,6 +68,7 @@ if(ARPLAN_BUILD_SIM)
     point_distribution_model.cpp
     sim_geometry.cpp
     statistics.cpp
+    ${SHIPPED_WORLD_CPP}
     svm_classifier.cpp
   )
   set_target_properties(arplan_learning_offline_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,4 +1,4 @@
-# Turns a Lisp source file into a C++ source that defines it as the string constant ${NAME}.
+# Turns a Lisp source file (code, or a world file) into a C++ source that defines it as the string constant ${NAME}.
 file(READ "${INPUT}" TEXT)
 file(WRITE "${OUTPUT}.tmp"
   "namespace arplan::learning {\nextern const char* const ${NAME};\nconst char* const ${NAME} = R\"lisp(${TEXT})lisp\";\n}\n")

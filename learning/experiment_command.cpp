@@ -18,8 +18,13 @@
 #include "learning/sim_geometry.hpp"
 #include "sim/navigation_noise.hpp"
 #include "sim/world_file.hpp"
+#include "sim/world_reader.hpp"
 
 namespace arplan::learning {
+
+// examples/worlds/kitchen.rpl, compiled in (learning/CMakeLists.txt): the world the shipped
+// models were learned in, so the experiments run from any directory.
+extern const char* const kShippedModelsWorld;
 
 namespace {
 
@@ -29,8 +34,6 @@ constexpr const char* kUsage =
     "       rpl experiment pla4man-vs-fixed [--world W] [--arm left|right] [--gsm FILE]\n"
     "                      [--episodes N] [--seed S] [--threads N] [--sigmas S1,S2,...]\n"
     "                      [--png FILE]\n";
-
-constexpr const char* kDefaultWorld = "examples/worlds/kitchen.rpl";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -82,7 +85,8 @@ uint64_t seed(const Flags& f) { return static_cast<uint64_t>(count(f, "--seed", 
 
 // The GSM of each arm: from --gsm files (each says its arm), else the shipped ones.
 std::map<Arm, Gsm> models(const Flags& f) {
-  std::map<Arm, Gsm> m = {{Arm::Left, shipped_gsm(Arm::Left)}, {Arm::Right, shipped_gsm(Arm::Right)}};
+  std::map<Arm, Gsm> m = {{Arm::Left, shipped_gsm(Arm::Left)},
+                          {Arm::Right, shipped_gsm(Arm::Right)}};
   for (auto [it, end] = f.equal_range("--gsm"); it != end; ++it) {
     Gsm g = read_gsm(it->second);
     m[g.arm] = std::move(g);
@@ -108,6 +112,12 @@ RobotPoseDistribution robot_pose_error(const sim::WorldSpec& world, const Eigen:
   return RobotPoseDistribution::gaussian(arrival * Eigen::Matrix2d::Identity() + localisation);
 }
 
+sim::WorldSpec world_of(const Flags& f) {
+  if (const std::string* path = flag(f, "--world")) return sim::load_world_file(*path);
+  return sim::world_from_datums(sim::read_datums(kShippedModelsWorld, "kitchen.rpl"),
+                                "kitchen.rpl");
+}
+
 std::string fixed(double v, int decimals) {
   char t[48];
   std::snprintf(t, sizeof t, "%.*f", decimals, v + 0.0);  // + 0.0: no "-0.000"
@@ -119,14 +129,15 @@ std::string fixed(double v, int decimals) {
 
 void progress_bar(std::ostream& err, int done, int total) {
   constexpr int kWidth = 40;
-  const int filled = total > 0 ? static_cast<int>(static_cast<long>(done) * kWidth / total) : kWidth;
+  const int filled =
+      total > 0 ? static_cast<int>(static_cast<long>(done) * kWidth / total) : kWidth;
   err << "\rsimulating [" << std::string(filled, '#') << std::string(kWidth - filled, ' ') << "] "
       << done << "/" << total << (done == total ? "\n" : "") << std::flush;
 }
 
 int joint_distance(const std::vector<std::string>& args, std::ostream& out) {
-  const Flags f = parse_flags(args, {"--world", "--gsm", "--cup-sigma", "--threshold", "--samples",
-                                     "--seed", "--png"});
+  const Flags f = parse_flags(
+      args, {"--world", "--gsm", "--cup-sigma", "--threshold", "--samples", "--seed", "--png"});
   JointDistanceRequest rq;
   if (const std::string* s = flag(f, "--cup-sigma")) rq.cup_sigma = number(*s, "--cup-sigma");
   if (!(rq.cup_sigma >= 0)) throw UsageError("--cup-sigma must not be negative");
@@ -136,8 +147,7 @@ int joint_distance(const std::vector<std::string>& args, std::ostream& out) {
   rq.seed = seed(f);
   const std::map<Arm, Gsm> gsm = models(f);
   rq.table = gsm.at(Arm::Left).training_table;
-  const sim::WorldSpec world =
-      sim::load_world_file(flag(f, "--world") ? *flag(f, "--world") : kDefaultWorld);
+  const sim::WorldSpec world = world_of(f);
   const TableEdgeFrame edge = front_edge_frame(rq.table);
   rq.robot = robot_pose_error(world, edge.to_world(rq.midpoint_local), edge);
   const std::vector<JointDistanceRow> rows =
@@ -192,9 +202,7 @@ int pla4man_vs_fixed(const std::vector<std::string>& args, std::ostream& out, st
   rq.sigmas = flag(f, "--sigmas") ? sigma_list(*flag(f, "--sigmas"))
                                   : std::vector<double>{0.0, 0.02, 0.04, 0.06};
   if (f.count("--gsm") > 1) throw UsageError("--gsm: give the one model of --arm");
-  const std::string world_path = flag(f, "--world") ? *flag(f, "--world") : kDefaultWorld;
-
-  const sim::WorldSpec world = sim::load_world_file(world_path);
+  const sim::WorldSpec world = world_of(f);
   const Gsm gsm = f.count("--gsm") ? read_gsm(*flag(f, "--gsm")) : shipped_gsm(rq.arm);
   if (gsm.arm != rq.arm) {
     throw GsmError(*flag(f, "--gsm") + ": the model is for the " + arm_name(gsm.arm) +
@@ -226,10 +234,12 @@ int pla4man_vs_fixed(const std::vector<std::string>& args, std::ostream& out, st
   out << "rpl experiment pla4man-vs-fixed: world " << world.name << ", " << arm_name(rq.arm)
       << " arm, " << rq.episodes << " episodes per method and level, seed " << rq.seed << "\n";
   out << "  cups (world):";
-  for (const Eigen::Vector2d& c : rq.cups) out << " (" << fixed(c.x(), 3) << ", " << fixed(c.y(), 3) << ")";
+  for (const Eigen::Vector2d& c : rq.cups)
+    out << " (" << fixed(c.x(), 3) << ", " << fixed(c.y(), 3) << ")";
   out << "\n  FIXED stands at (" << fixed(rq.fixed_offset.x(), 3) << ", "
       << fixed(rq.fixed_offset.y(), 3) << ") from the cup in the table-edge frame ("
-      << fixed(100 * gsm.fixed_offset_success_rate, 1) << " % of its training episodes succeeded)\n";
+      << fixed(100 * gsm.fixed_offset_success_rate, 1)
+      << " % of its training episodes succeeded)\n";
   out << "  cup sigma   PLA4MAN   FIXED     chi2     p\n";
   for (const Pla4manLevel& l : levels) {
     out << "  " << fixed(100 * l.sigma, 1) << " cm      " << fixed(100 * l.pla4man_rate(), 1)

@@ -1,11 +1,13 @@
 // `rpl experiment NAME ...`, the paper's Section VII experiments (rpl reaches it through the
 // learning module):
-//   joint-distance     [--world W] [--gsm FILE --gsm FILE] [--cup-sigma S] [--threshold P] [--samples N]
+//   joint-distance     [--world W] [--gsm FILE --gsm FILE] [--cup-sigma S] [--threshold P]
+//   [--samples N]
 //                      [--seed S] [--png FILE]
 //       the best joint probability of two cups 20-60 cm apart in 5 cm steps, as a table and a plot
 //   pla4man-vs-fixed   [--world W] [--arm left|right] [--gsm FILE] [--episodes N] [--seed S]
 //                      [--threads N] [--sigmas S1,S2,...] [--png FILE]
-//       Fig. 10: success rates of PLA4MAN and FIXED at growing cup-pose uncertainty, with χ² p-values
+//       Fig. 10: success rates of PLA4MAN and FIXED at growing cup-pose uncertainty, with χ²
+//       p-values
 #pragma once
 
 #include <iosfwd>

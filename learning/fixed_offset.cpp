@@ -36,7 +36,8 @@ FixedOffset best_fixed_offset(const std::vector<OffsetSample>& experience, doubl
     any_success |= s.success;
   }
   if (!any_success) {
-    throw std::invalid_argument("the experience holds no successful episode to take an offset from");
+    throw std::invalid_argument(
+        "the experience holds no successful episode to take an offset from");
   }
   FixedOffset best;
   double best_bound = -1;

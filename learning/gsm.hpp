@@ -23,17 +23,17 @@ struct GsmError : std::runtime_error {
 
 // How the model was learned, and how well: printed by `rpl learn` beside the paper's figures.
 struct LearningStats {
-  std::string world;                  // the world file's name
-  std::string position_set;           // its cup-positions set
-  int positions = 0;                  // training cup positions (the paper: 12)
-  int episodes_per_position = 0;      // the paper: 350
+  std::string world;              // the world file's name
+  std::string position_set;       // its cup-positions set
+  int positions = 0;              // training cup positions (the paper: 12)
+  int episodes_per_position = 0;  // the paper: 350
   uint64_t seed = 0;
-  double svm_test_error = 0;          // mean over positions, 66/33 split (the paper: 0.05)
-  double svm_training_error = 0;      // mean, tested on the training data (the paper: 0.03)
-  double energy_kept = 0;             // fraction of the deformation energy in the kept modes
-  std::vector<double> eigenvalues;    // of H's covariance, largest first, all of them
+  double svm_test_error = 0;             // mean over positions, 66/33 split (the paper: 0.05)
+  double svm_training_error = 0;         // mean, tested on the training data (the paper: 0.03)
+  double energy_kept = 0;                // fraction of the deformation energy in the kept modes
+  std::vector<double> eigenvalues;       // of H's covariance, largest first, all of them
   std::vector<double> mode_correlation;  // per kept mode, with the task parameters
-  std::vector<std::string> notes;     // e.g. a position whose success region had two contours
+  std::vector<std::string> notes;        // e.g. a position whose success region had two contours
 };
 
 struct Gsm {

@@ -31,7 +31,8 @@ Eigen::Vector2d closer_look(const sim::PerceptionModel& m, const Eigen::Vector2d
                             const Eigen::Vector2d& truth, std::mt19937_64& rng) {
   const Eigen::Vector2d ray = truth - goal;
   const double range = ray.norm();
-  const Eigen::Vector2d radial = range > 1e-9 ? Eigen::Vector2d(ray / range) : Eigen::Vector2d(1, 0);
+  const Eigen::Vector2d radial =
+      range > 1e-9 ? Eigen::Vector2d(ray / range) : Eigen::Vector2d(1, 0);
   const Eigen::Vector2d tangential(-radial.y(), radial.x());
   const double sigma = m.sigma_at_zero + m.sigma_per_metre * range;
   std::normal_distribution<double> normal;
@@ -56,9 +57,12 @@ sim::ScenarioInput scenario_input(const Eigen::Vector2d& goal, double heading,
 std::vector<Pla4manLevel> pla4man_vs_fixed(const sim::WorldSpec& world, const Gsm& gsm,
                                            const Pla4manRequest& rq,
                                            const Pla4manProgress& progress) {
-  if (rq.cups.empty()) throw std::invalid_argument("the experiment needs at least one cup position");
-  if (rq.sigmas.empty()) throw std::invalid_argument("the experiment needs at least one uncertainty level");
-  if (rq.episodes <= 0) throw std::invalid_argument("the experiment needs at least one episode per level");
+  if (rq.cups.empty())
+    throw std::invalid_argument("the experiment needs at least one cup position");
+  if (rq.sigmas.empty())
+    throw std::invalid_argument("the experiment needs at least one uncertainty level");
+  if (rq.episodes <= 0)
+    throw std::invalid_argument("the experiment needs at least one episode per level");
   for (double s : rq.sigmas) {
     if (!(s >= 0) || !std::isfinite(s)) {
       throw std::invalid_argument("a cup-pose standard deviation must be finite and not negative");
@@ -117,7 +121,8 @@ std::vector<Pla4manLevel> pla4man_vs_fixed(const sim::WorldSpec& world, const Gs
         std::mt19937_64 look_pla4man(seed ^ 0x5eed), look_fixed(seed ^ 0x5eed);
         const Eigen::Vector2d seen_pla4man =
             closer_look(rq.perception, best.position, truth, look_pla4man);
-        const Eigen::Vector2d seen_fixed = closer_look(rq.perception, fixed_goal, truth, look_fixed);
+        const Eigen::Vector2d seen_fixed =
+            closer_look(rq.perception, fixed_goal, truth, look_fixed);
         EpisodeResult& r = results[i];
         r.pla4man = runner
                         .run(scenario_input(best.position, place.map.heading, truth, seen_pla4man,
@@ -155,7 +160,8 @@ std::vector<Pla4manLevel> pla4man_vs_fixed(const sim::WorldSpec& world, const Gs
       l.pla4man_successes += r.pla4man;
       l.fixed_successes += r.fixed;
     }
-    const ChiSquare x = chi_square_2x2(l.pla4man_successes, l.episodes, l.fixed_successes, l.episodes);
+    const ChiSquare x =
+        chi_square_2x2(l.pla4man_successes, l.episodes, l.fixed_successes, l.episodes);
     l.chi_square = x.statistic;
     l.p_value = x.p_value;
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #include "learning/atomic_file.hpp"
@@ -40,10 +41,31 @@ double ProbabilityMap::max() const {
 
 MapCell ProbabilityMap::argmax() const {
   if (cells_.empty()) throw std::domain_error("probability map: argmax of an empty map");
-  // max_element returns the first of equal maxima, which makes the answer deterministic.
-  const auto best = std::max_element(cells_.begin(), cells_.end());
-  const auto i = static_cast<int>(best - cells_.begin());
-  return {centre(i % nx_, i / nx_), *best};
+  // A map often has a plateau of (near) certainty; its first cell in row order lies on its
+  // rim, next to the decline the ARPLACE exists to keep away from. So of the cells at the
+  // maximum, the one nearest their centroid wins, the first in row order among equals.
+  constexpr float kTie = 1e-6f;
+  const float best = *std::max_element(cells_.begin(), cells_.end());
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  int tied = 0;
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    if (cells_[i] < best - kTie) continue;
+    centroid += centre(static_cast<int>(i % nx_), static_cast<int>(i / nx_));
+    ++tied;
+  }
+  centroid /= tied;
+  size_t chosen = 0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    if (cells_[i] < best - kTie) continue;
+    const double d =
+        (centre(static_cast<int>(i % nx_), static_cast<int>(i / nx_)) - centroid).squaredNorm();
+    if (d < nearest - 1e-12) {
+      nearest = d;
+      chosen = i;
+    }
+  }
+  return {centre(static_cast<int>(chosen % nx_), static_cast<int>(chosen / nx_)), cells_[chosen]};
 }
 
 Eigen::Vector2d ProbabilityMap::sample(std::mt19937_64& rng) const {

@@ -43,7 +43,8 @@ class ProbabilityMap {
   // The probability at a world point: its cell's, or 0 off the grid.
   double probability(const Eigen::Vector2d& p) const;
   double max() const;
-  // The best cell; the first of equals in row-major order, so the answer is deterministic.
+  // The best cell. Of several at the maximum (a plateau), the one nearest their centroid, and
+  // of those the first in row-major order, so the answer is deterministic.
   MapCell argmax() const;
   // A cell centre drawn in proportion to probability; throws std::domain_error on an all-zero map.
   Eigen::Vector2d sample(std::mt19937_64& rng) const;

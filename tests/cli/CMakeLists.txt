@@ -38,6 +38,10 @@ if(ARPLAN_BUILD_SIM)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_commands.sh $<TARGET_FILE:rpl>
                    ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl)
   set_tests_properties(cli.sim_commands PROPERTIES PASS_REGULAR_EXPRESSION "all rpl sim checks passed")
+  add_test(NAME cli.experiment_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_command.sh $<TARGET_FILE:rpl>)
+  set_tests_properties(cli.experiment_command PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl experiment checks passed")
   add_test(NAME cli.learn_command
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/learn_command.sh $<TARGET_FILE:rpl>
                    ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl)

@@ -22,6 +22,7 @@ if(ARPLAN_BUILD_SIM)
     point_distribution_model_test.cpp
     experience_csv_test.cpp
     experiment_statistics_test.cpp
+    pla4man_experiment_test.cpp
     gsm_learning_test.cpp
     learn_command_test.cpp
     shipped_models_test.cpp

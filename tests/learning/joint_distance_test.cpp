@@ -1,8 +1,9 @@
 // The joint-distance experiment on hand-built GSMs whose success regions are circles: two cups
 // can be grasped from one place exactly while their circles overlap.
+#include "learning/joint_distance.hpp"
+
 #include <gtest/gtest.h>
 
-#include "learning/joint_distance.hpp"
 #include "synthetic_gsm.hpp"
 
 namespace arplan::learning {

@@ -21,7 +21,7 @@ TEST(ProbabilityMap, LooksUpTheCellOfAPointAndZeroOffTheGrid) {
   EXPECT_EQ(m.centre(3, 2), Eigen::Vector2d(1.0 + 0.1 * 3, 2.0 + 0.1 * 2));
 }
 
-TEST(ProbabilityMap, ArgmaxIsTheFirstOfEqualsInRowMajorOrder) {
+TEST(ProbabilityMap, ArgmaxOfEquallyNearMaximaIsTheFirstInRowMajorOrder) {
   ProbabilityMap m({0, 0}, 1, 3, 3);
   m.at(2, 0) = 0.8f;
   m.at(0, 2) = 0.8f;
@@ -31,6 +31,17 @@ TEST(ProbabilityMap, ArgmaxIsTheFirstOfEqualsInRowMajorOrder) {
   EXPECT_EQ(best.position, Eigen::Vector2d(2, 0));
   EXPECT_FLOAT_EQ(best.probability, 0.8f);
   EXPECT_THROW(ProbabilityMap().argmax(), std::domain_error);
+}
+
+TEST(ProbabilityMap, ArgmaxOfAPlateauIsItsMiddleNotItsRim) {
+  ProbabilityMap m({0, 0}, 1, 9, 7);
+  for (int ix = 2; ix <= 6; ++ix) {
+    for (int iy = 1; iy <= 3; ++iy) m.at(ix, iy) = 1.0f;
+  }
+  m.at(4, 5) = 0.9f;
+  const MapCell best = m.argmax();
+  EXPECT_EQ(best.position, Eigen::Vector2d(4, 2));
+  EXPECT_FLOAT_EQ(best.probability, 1.0f);
 }
 
 TEST(ProbabilityMap, SamplesInProportionToProbability) {
