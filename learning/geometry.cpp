@@ -82,6 +82,15 @@ bool on_table_top(const TableGeometry& table, const Eigen::Vector2d& point, doub
          std::abs(p.y()) <= table.width / 2 - margin;
 }
 
+Eigen::Vector2d clamp_to_table_top(const TableGeometry& table, const Eigen::Vector2d& point,
+                                   double margin) {
+  const Eigen::Matrix2d r = yaw_rotation(table.yaw);
+  const Eigen::Vector2d p = r.transpose() * (point - table.centre);
+  const double hl = std::max(0.0, table.length / 2 - margin);
+  const double hw = std::max(0.0, table.width / 2 - margin);
+  return table.centre + r * Eigen::Vector2d(std::clamp(p.x(), -hl, hl), std::clamp(p.y(), -hw, hw));
+}
+
 std::optional<TableGeometry> supporting_table(const std::vector<TableGeometry>& tables,
                                               const Eigen::Vector2d& point) {
   for (const TableGeometry& t : tables)

@@ -49,6 +49,11 @@ TableEdgeFrame nearest_edge_frame(const TableGeometry& table, const Eigen::Vecto
 // Whether `point` lies on the top of `table`, at least `margin` inside its edges.
 bool on_table_top(const TableGeometry& table, const Eigen::Vector2d& point, double margin = 0);
 
+// The point of the top of `table`, at least `margin` inside its edges, nearest to `point`: where
+// a belief about an object standing on the table belongs when its noise put it off the top.
+Eigen::Vector2d clamp_to_table_top(const TableGeometry& table, const Eigen::Vector2d& point,
+                                   double margin = 0);
+
 // The table whose top holds `point`, or nothing when it is off every table.
 std::optional<TableGeometry> supporting_table(const std::vector<TableGeometry>& tables,
                                               const Eigen::Vector2d& point);

@@ -21,6 +21,8 @@ namespace arplan::learning {
 
 namespace {
 
+constexpr double kCupRadius = 0.04;  // the kitchen's cups
+
 struct EpisodeResult {
   bool pla4man = false, fixed = false;
 };
@@ -100,8 +102,11 @@ std::vector<Pla4manLevel> pla4man_vs_fixed(const sim::WorldSpec& world, const Gs
         const Eigen::Vector2d truth = rq.cups[c];
         std::mt19937_64 rng(seed);
         std::normal_distribution<double> normal;
-        const Eigen::Vector2d observed = truth + sigma * Eigen::Vector2d(normal(rng), normal(rng));
         const TableGeometry& table = table_of_cup[c];
+        // The robot knows the cup stands on its table, so an observation that the noise put
+        // off the top is taken as the nearest point on it.
+        const Eigen::Vector2d observed = clamp_to_table_top(
+            table, truth + sigma * Eigen::Vector2d(normal(rng), normal(rng)), kCupRadius);
 
         ArplaceRequest a;
         a.object.mean = observed;

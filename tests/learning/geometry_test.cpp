@@ -69,5 +69,20 @@ TEST(TableGeometry, SupportingTableFindsTheTopOrNothing) {
   EXPECT_FALSE(supporting_table({a, b}, {1.5, 1.5}).has_value());
 }
 
+TEST(TableGeometry, ClampingPutsAPointOnTheTopInsideTheMargin) {
+  TableGeometry t;
+  t.centre = {1, 2};
+  t.yaw = M_PI / 2;  // length along the world's y
+  t.length = 1.6;
+  t.width = 0.8;
+  const Eigen::Vector2d inside(1.1, 2.3);
+  EXPECT_TRUE(clamp_to_table_top(t, inside, 0.04).isApprox(inside));
+  // 1 m east of the centre lies beyond the top's 0.4 m half width: back to 0.36 m.
+  const Eigen::Vector2d off = clamp_to_table_top(t, {2.0, 2.1}, 0.04);
+  EXPECT_NEAR(off.x(), 1.36, 1e-12);
+  EXPECT_NEAR(off.y(), 2.1, 1e-12);
+  EXPECT_TRUE(on_table_top(t, off, 0.04 - 1e-9));
+}
+
 }  // namespace
 }  // namespace arplan::learning
