@@ -213,6 +213,12 @@ int run(const std::vector<std::string>& args) {
                        std::string(learning::arm_name(models.back()->arm)) + " arm"};
     slot = models.back().get();
   }
+  // A model given for the other arm only is a mistake, not a wish for the shipped one.
+  if (!models.empty() && (arm == "left" || arm == "right") &&
+      !(arm == "left" ? query.models.left : query.models.right))
+    throw InputError{gsm_files.front() + ": the GSM is for the " +
+                     std::string(learning::arm_name(models.front()->arm)) + " arm, but --arm is " +
+                     arm};
   if (robot_sigma)
     query.robot = learning::RobotPoseDistribution::gaussian(Eigen::Matrix2d::Identity() *
                                                             (*robot_sigma * *robot_sigma));

@@ -47,6 +47,8 @@ printf '{"format": "arplan-gsm", "version": 1' >"$out/cut.json"
 bad 1 "$out/cut.json" --cup 0,0.1 --gsm "$out/cut.json"
 bad 1 "a second GSM for the left arm" --cup 0,0.1 --gsm "$DATA/circle-left.gsm.json" \
   --gsm "$DATA/circle-left.gsm.json"
+bad 1 "circle-left.gsm.json: the GSM is for the left arm, but --arm is right" --cup 0,0.1 \
+  --arm right --gsm "$DATA/circle-left.gsm.json"
 bad 1 "more cups than arms" --cup 0,0.1 --cup 0.1,0.1 --cup 0.2,0.1 "${G[@]}"
 printf 'x,y\n' >"$out/p.csv"
 bad 1 "$out/p.csv:1: expected x,y" --cup 0,0.1 "${G[@]}" --robot-particles "$out/p.csv"

@@ -76,8 +76,11 @@ TEST(Sweep, EachCellGetsTheSuccessRateOfItsEpisodes) {
       full += r == 1;
       total += m.succeeded[static_cast<size_t>(iy) * m.nx + ix];
       // A cell that never failed has no failure to show.
-      if (r == 1) EXPECT_EQ(m.at(ix, iy), Reason::None);
-      if (r < 1) EXPECT_NE(m.at(ix, iy), Reason::None);
+      if (r == 1) {
+        EXPECT_EQ(m.at(ix, iy), Reason::None);
+      } else {
+        EXPECT_NE(m.at(ix, iy), Reason::None);
+      }
     }
   }
   EXPECT_GT(full, 10);
