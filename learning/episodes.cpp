@@ -1,16 +1,12 @@
-// Episodes are handed out in chunks through an atomic counter to workers that each own a
-// ScenarioRunner (its own Simbody model and collision scene), as in sim/sweep.cpp; each writes
-// only its own rows of the output.
+// The episodes run on all cores (sim/parallel_episodes.hpp); each writes only its own row.
 #include "learning/episodes.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <memory>
-#include <thread>
 
 #include "learning/sim_geometry.hpp"
+#include "sim/parallel_episodes.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sweep.hpp"
 
@@ -82,8 +78,7 @@ ExperienceSet collect_experience(const sim::WorldSpec& world, const TrainingSetu
   set.seed = rq.seed;
   set.episodes.resize(total);
 
-  int threads = rq.threads > 0 ? rq.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::min(256, total));
+  const int threads = sim::episode_threads(rq.threads, total);
   std::vector<std::unique_ptr<sim::ScenarioRunner>> runners;
   try {
     for (int t = 0; t < threads; ++t)
@@ -93,42 +88,25 @@ ExperienceSet collect_experience(const sim::WorldSpec& world, const TrainingSetu
   }
   const sim::Arm arm = rq.arm == Arm::Left ? sim::Arm::Left : sim::Arm::Right;
   const double heading = setup.frame.facing_heading();
-  std::atomic<int> next{0}, done{0};
-  auto work = [&](sim::ScenarioRunner& runner) {
-    constexpr int kChunk = 16;
-    for (int first = next.fetch_add(kChunk); first < total; first = next.fetch_add(kChunk)) {
-      const int last = std::min(total, first + kChunk);
-      for (int i = first; i < last; ++i) {
-        Episode& e = set.episodes[i];
-        e.position = i / per;
-        e.cup_world = setup.cups[e.position];
-        e.cup_edge = setup.frame.to_local(e.cup_world);
-        // Two streams per episode: one draws the goal, the other is the scenario's own noise.
-        const uint64_t draw = sim::cell_seed(rq.seed ^ 0xA5A5'5A5A'C3C3'3C3Cull, i);
-        e.robot_edge = {e.cup_edge.x() + g.half_width * (2 * unit(draw) - 1),
-                        -g.far + (g.far - g.near) * unit(sim::cell_seed(draw, 1))};
-        e.robot_world = setup.frame.to_world(e.robot_edge);
-        sim::ScenarioInput in;
-        in.goal = {e.robot_world.x(), e.robot_world.y(), heading};
-        in.cup_true = {e.cup_world.x(), e.cup_world.y()};
-        in.cup_estimate = in.cup_true;
-        in.arm = arm;
-        in.seed = sim::cell_seed(rq.seed, i);
-        e.success = runner.run(in).success;
-      }
-      done.fetch_add(last - first);
-    }
+  auto episode = [&](sim::ScenarioRunner& runner, int i) {
+    Episode& e = set.episodes[i];
+    e.position = i / per;
+    e.cup_world = setup.cups[e.position];
+    e.cup_edge = setup.frame.to_local(e.cup_world);
+    // Two streams per episode: one draws the goal, the other is the scenario's own noise.
+    const uint64_t draw = sim::cell_seed(rq.seed ^ 0xA5A5'5A5A'C3C3'3C3Cull, i);
+    e.robot_edge = {e.cup_edge.x() + g.half_width * (2 * unit(draw) - 1),
+                    -g.far + (g.far - g.near) * unit(sim::cell_seed(draw, 1))};
+    e.robot_world = setup.frame.to_world(e.robot_edge);
+    sim::ScenarioInput in;
+    in.goal = {e.robot_world.x(), e.robot_world.y(), heading};
+    in.cup_true = {e.cup_world.x(), e.cup_world.y()};
+    in.cup_estimate = in.cup_true;
+    in.arm = arm;
+    in.seed = sim::cell_seed(rq.seed, i);
+    e.success = runner.run(in).success;
   };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work, std::ref(*runners[t]));
-  if (progress) {
-    while (done.load() < total) {
-      progress(done.load(), total);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    progress(total, total);
-  }
-  for (std::thread& t : pool) t.join();
+  sim::run_episodes(runners, total, episode, progress);
   return set;
 }
 

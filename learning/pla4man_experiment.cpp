@@ -1,19 +1,16 @@
-// Episodes are handed out through an atomic counter to workers that each own a ScenarioRunner,
-// and every episode's noise comes from its own seed, so the table is the same for any number
-// of threads.
+// Every episode's noise comes from its own seed, so the table is the same for any number of
+// threads (sim/parallel_episodes.hpp).
 #include "learning/pla4man_experiment.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
 #include <stdexcept>
-#include <thread>
 
 #include "learning/sim_geometry.hpp"
 #include "learning/statistics.hpp"
+#include "sim/parallel_episodes.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sweep.hpp"
 
@@ -84,76 +81,54 @@ std::vector<Pla4manLevel> pla4man_vs_fixed(const sim::WorldSpec& world, const Gs
   const int levels = static_cast<int>(rq.sigmas.size());
   const int total = levels * rq.episodes;
   std::vector<EpisodeResult> results(total);
-  int threads = rq.threads > 0 ? rq.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, 256);
   std::vector<std::unique_ptr<sim::ScenarioRunner>> runners;
-  for (int t = 0; t < threads; ++t) runners.push_back(std::make_unique<sim::ScenarioRunner>(world));
-
-  std::atomic<int> next{0}, done{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  auto work = [&](sim::ScenarioRunner& runner) {
-    try {
-      for (int i = next.fetch_add(1); i < total && !failed; i = next.fetch_add(1)) {
-        const int level = i / rq.episodes, k = i % rq.episodes;
-        const double sigma = rq.sigmas[level];
-        const uint64_t seed = sim::cell_seed(rq.seed, static_cast<uint64_t>(i));
-        const size_t c = static_cast<size_t>(k) % rq.cups.size();
-        const Eigen::Vector2d truth = rq.cups[c];
-        std::mt19937_64 rng(seed);
-        std::normal_distribution<double> normal;
-        const TableGeometry& table = table_of_cup[c];
-        // The robot knows the cup stands on its table, so an observation that the noise put
-        // off the top is taken as the nearest point on it.
-        const Eigen::Vector2d observed = clamp_to_table_top(
-            table, truth + sigma * Eigen::Vector2d(normal(rng), normal(rng)), kCupRadius);
-
-        ArplaceRequest a;
-        a.object.mean = observed;
-        a.object.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
-        a.table = table;
-        a.robot = rq.robot;
-        a.samples = rq.samples;
-        a.seed = seed;
-        a.allow_extrapolation = true;  // a noisy observation may fall just outside the range
-        const Arplace place = compute_arplace(gsm, a);
-        const MapCell best = place.map.argmax();
-
-        const TableEdgeFrame edge = nearest_edge_frame(table, observed);
-        const Eigen::Vector2d fixed_goal = edge.to_world(edge.to_local(observed) + rq.fixed_offset);
-
-        // Each method's closer look comes from a stream of its own, seeded alike.
-        std::mt19937_64 look_pla4man(seed ^ 0x5eed), look_fixed(seed ^ 0x5eed);
-        const Eigen::Vector2d seen_pla4man =
-            closer_look(rq.perception, best.position, truth, look_pla4man);
-        const Eigen::Vector2d seen_fixed =
-            closer_look(rq.perception, fixed_goal, truth, look_fixed);
-        EpisodeResult& r = results[i];
-        r.pla4man = runner
-                        .run(scenario_input(best.position, place.map.heading, truth, seen_pla4man,
-                                            rq.arm, seed))
-                        .success;
-        r.fixed = runner
-                      .run(scenario_input(fixed_goal, edge.facing_heading(), truth, seen_fixed,
-                                          rq.arm, seed))
-                      .success;
-        done.fetch_add(1);
-      }
-    } catch (...) {
-      if (!failed.exchange(true)) error = std::current_exception();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work, std::ref(*runners[t]));
-  if (progress) {
-    while (done.load() < total && !failed) {
-      progress(done.load(), total);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
+  for (int t = 0; t < sim::episode_threads(rq.threads, total); ++t) {
+    runners.push_back(std::make_unique<sim::ScenarioRunner>(world));
   }
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
-  if (progress) progress(total, total);
+  auto episode = [&](sim::ScenarioRunner& runner, int i) {
+    const int level = i / rq.episodes, k = i % rq.episodes;
+    const double sigma = rq.sigmas[level];
+    const uint64_t seed = sim::cell_seed(rq.seed, static_cast<uint64_t>(i));
+    const size_t c = static_cast<size_t>(k) % rq.cups.size();
+    const Eigen::Vector2d truth = rq.cups[c];
+    std::mt19937_64 rng(seed);
+    std::normal_distribution<double> normal;
+    const TableGeometry& table = table_of_cup[c];
+    // The robot knows the cup stands on its table, so an observation that the noise put
+    // off the top is taken as the nearest point on it.
+    const Eigen::Vector2d observed = clamp_to_table_top(
+        table, truth + sigma * Eigen::Vector2d(normal(rng), normal(rng)), kCupRadius);
+
+    ArplaceRequest a;
+    a.object.mean = observed;
+    a.object.covariance = Eigen::Matrix2d::Identity() * sigma * sigma;
+    a.table = table;
+    a.robot = rq.robot;
+    a.samples = rq.samples;
+    a.seed = seed;
+    a.allow_extrapolation = true;  // a noisy observation may fall just outside the range
+    const Arplace place = compute_arplace(gsm, a);
+    const MapCell best = place.map.argmax();
+
+    const TableEdgeFrame edge = nearest_edge_frame(table, observed);
+    const Eigen::Vector2d fixed_goal = edge.to_world(edge.to_local(observed) + rq.fixed_offset);
+
+    // Each method's closer look comes from a stream of its own, seeded alike.
+    std::mt19937_64 look_pla4man(seed ^ 0x5eed), look_fixed(seed ^ 0x5eed);
+    const Eigen::Vector2d seen_pla4man =
+        closer_look(rq.perception, best.position, truth, look_pla4man);
+    const Eigen::Vector2d seen_fixed = closer_look(rq.perception, fixed_goal, truth, look_fixed);
+    EpisodeResult& r = results[i];
+    r.pla4man = runner
+                    .run(scenario_input(best.position, place.map.heading, truth, seen_pla4man,
+                                        rq.arm, seed))
+                    .success;
+    r.fixed =
+        runner
+            .run(scenario_input(fixed_goal, edge.facing_heading(), truth, seen_fixed, rq.arm, seed))
+            .success;
+  };
+  sim::run_episodes(runners, total, episode, progress);
 
   std::vector<Pla4manLevel> table(levels);
   for (int level = 0; level < levels; ++level) {

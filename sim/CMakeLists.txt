@@ -38,6 +38,7 @@ add_library(arplan_sim_objects OBJECT
   nav_grid.cpp
   map_render.cpp
   navigation.cpp
+  parallel_episodes.cpp
   perception.cpp
   projection.cpp
   scenario.cpp

@@ -1,18 +1,15 @@
-// Cells are handed out through an atomic counter, and each worker owns a ScenarioRunner (its
-// own Simbody model and collision scene), so workers share nothing but the output array,
-// to which each writes only its own cells.
+// The cells run as episodes on all cores (parallel_episodes.hpp); each writes only its own cell.
 #include "sim/sweep.hpp"
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
-#include <thread>
 
+#include "sim/parallel_episodes.hpp"
 #include "sim/scenario.hpp"
 
 namespace arplan::sim {
@@ -65,52 +62,33 @@ SuccessMap sweep_success_map(const WorldSpec& world, const SweepRequest& rq,
   map.outcome.assign(total, Reason::None);
   map.succeeded.assign(total, 0);
 
-  int threads = rq.threads > 0 ? rq.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, 256);
-  map.threads = threads;
+  map.threads = episode_threads(rq.threads, total);
   // Built here, not in the workers, so a bad world or cup name throws in the caller's thread.
   std::vector<std::unique_ptr<ScenarioRunner>> runners;
-  for (int t = 0; t < threads; ++t) {
+  for (int t = 0; t < map.threads; ++t) {
     runners.push_back(std::make_unique<ScenarioRunner>(world, rq.cup_name, rq.noise));
   }
   const auto start = std::chrono::steady_clock::now();
-  std::atomic<int> next{0}, done{0};
-  auto work = [&](ScenarioRunner& runner) {
-    constexpr int kChunk = 16;
-    for (int first = next.fetch_add(kChunk); first < total; first = next.fetch_add(kChunk)) {
-      const int last = std::min(total, first + kChunk);
-      for (int i = first; i < last; ++i) {
-        ScenarioInput in;
-        const Vec2 c = map.centre(i % map.nx, i / map.nx);
-        in.goal = {c.x, c.y, 0};
-        in.cup_true = rq.cup;
-        in.cup_estimate = {rq.cup.x + rq.estimate_offset.x, rq.cup.y + rq.estimate_offset.y};
-        in.arm = rq.arm;
-        std::array<int, kReasons> failures{};
-        for (int e = 0; e < rq.episodes; ++e) {
-          in.seed = cell_seed(rq.seed, static_cast<uint64_t>(i) * rq.episodes + e);
-          const Reason r = runner.run(in).reason;
-          if (r == Reason::None) {
-            ++map.succeeded[i];
-          } else {
-            ++failures[static_cast<size_t>(r)];
-          }
-        }
-        map.outcome[i] = most_frequent(failures);
+  auto cell = [&](ScenarioRunner& runner, int i) {
+    ScenarioInput in;
+    const Vec2 c = map.centre(i % map.nx, i / map.nx);
+    in.goal = {c.x, c.y, 0};
+    in.cup_true = rq.cup;
+    in.cup_estimate = {rq.cup.x + rq.estimate_offset.x, rq.cup.y + rq.estimate_offset.y};
+    in.arm = rq.arm;
+    std::array<int, kReasons> failures{};
+    for (int e = 0; e < rq.episodes; ++e) {
+      in.seed = cell_seed(rq.seed, static_cast<uint64_t>(i) * rq.episodes + e);
+      const Reason r = runner.run(in).reason;
+      if (r == Reason::None) {
+        ++map.succeeded[i];
+      } else {
+        ++failures[static_cast<size_t>(r)];
       }
-      done.fetch_add(last - first);
     }
+    map.outcome[i] = most_frequent(failures);
   };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(work, std::ref(*runners[t]));
-  if (progress) {
-    while (done.load() < total) {
-      progress(done.load(), total);
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    }
-    progress(total, total);
-  }
-  for (std::thread& t : pool) t.join();
+  run_episodes(runners, total, cell, progress);
   map.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return map;
 }
