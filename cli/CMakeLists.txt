@@ -20,6 +20,8 @@ find_library(EDITLINE_LIBRARY edit REQUIRED)
 target_include_directories(rpl PRIVATE ${EDITLINE_INCLUDE})
 target_link_libraries(rpl PRIVATE ${EDITLINE_LIBRARY})
 target_link_libraries(rpl PRIVATE ${CMAKE_DL_LIBS})
+# `rpl arplace --png` draws through the pictures module, so rpl itself links no Cairo.
+add_dependencies(rpl arplan_pictures_module)
 if(ARPLAN_BUILD_SIM)
   add_dependencies(rpl arplan_sim_module arplan_learn_module)
   # World files for `rpl arplace --world`: plain parsing, no simulator (sim/CMakeLists.txt).

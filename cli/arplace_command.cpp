@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cli/plan_commands.hpp"
+#include "cli/sim_loader.hpp"
 #include "learning/place_query.hpp"
 #ifdef ARPLAN_HAVE_WORLD_FILES
 #include "sim/world_file.hpp"
@@ -25,7 +26,7 @@ using learning::Arm;
 constexpr const char* kArplaceUsage =
     "usage: rpl arplace --cup X,Y[,SXX,SXY,SYY] [--cup ...] [--arm left|right|both]\n"
     "                   [--gsm FILE ...] [--robot-sigma S | --robot-particles FILE]\n"
-    "                   [--samples N] [--seed S] [--world W] [--csv FILE]\n"
+    "                   [--samples N] [--seed S] [--world W] [--csv FILE] [--png FILE]\n"
     "  --cup          a cup's believed position, with its covariance (m^2; default none)\n"
     "  --arm          the arm to grasp one cup with; both (the default) takes the better one.\n"
     "                 Several cups always get one arm each, the best assignment\n"
@@ -35,6 +36,9 @@ constexpr const char* kArplaceUsage =
     "  --samples      Monte Carlo samples of each cup's position (default 100)\n"
     "  --world        place the cups by the world file's tables (default: the GSM's table)\n"
     "  --csv          write the map as x,y,probability lines\n"
+    "  --png          draw the map (PNG, or SVG for .svg): one cup, the chosen arm's map; one\n"
+    "                 cup with --arm both given, both arms' maps side by side; two cups, each\n"
+    "                 cup's map with its arm and the joint map\n"
     "prints {\"best\": [x, y, theta], \"probability\": p, \"arms\": ...}\n";
 
 struct UsageError {
@@ -150,7 +154,8 @@ std::string quoted_arm(Arm a) { return std::string("\"") + learning::arm_name(a)
 int run(const std::vector<std::string>& args) {
   std::vector<learning::ObjectBelief> cups;
   std::vector<std::string> gsm_files;
-  std::string arm = "both", particles_file, world_file, csv_file;
+  std::string arm = "both", particles_file, world_file, csv_file, png_file;
+  bool arm_given = false;
   std::optional<double> robot_sigma;
   uint64_t samples = 100, seed = 1;
   for (size_t i = 0; i < args.size(); ++i) {
@@ -166,6 +171,7 @@ int run(const std::vector<std::string>& args) {
       cups.push_back(parse_cup(value()));
     } else if (a == "--arm") {
       arm = value();
+      arm_given = true;
       if (arm != "left" && arm != "right" && arm != "both")
         throw UsageError{"--arm needs left, right or both"};
     } else if (a == "--gsm") {
@@ -187,6 +193,8 @@ int run(const std::vector<std::string>& args) {
       world_file = value();
     } else if (a == "--csv") {
       csv_file = value();
+    } else if (a == "--png") {
+      png_file = value();
     } else {
       throw UsageError{"unknown option " + a};
     }
@@ -228,8 +236,18 @@ int run(const std::vector<std::string>& args) {
     throw InputError{e.what()};
   }
 
+  const learning::PicturesModule* pictures = nullptr;
+  if (!png_file.empty()) {
+    std::string error;
+    pictures = load_pictures_module(error);
+    if (!pictures) throw InputError{error};
+  }
+
   learning::ProbabilityMap map;
   std::string arms;
+  // The maps the picture shows beside the answer (see kArplaceUsage).
+  std::vector<learning::ProbabilityMap> shown;
+  std::vector<std::string> titles;
   try {
     if (cups.size() == 1) {
       std::optional<Arm> chosen;
@@ -240,19 +258,55 @@ int run(const std::vector<std::string>& args) {
         std::cerr << "rpl arplace: warning: " << w << "\n";
       map = std::move(place.map);
       arms = quoted_arm(place.arm);
+      if (pictures && arm_given && arm == "both") {
+        for (Arm a : {Arm::Left, Arm::Right}) {
+          shown.push_back(learning::object_place(query, cups[0], a).map);
+          titles.push_back(std::string(learning::arm_name(a)) + " arm" +
+                           (a == place.arm ? " (chosen)" : ""));
+        }
+      } else if (pictures) {
+        shown.push_back(map);
+        titles.push_back("ARPLACE, " + std::string(learning::arm_name(place.arm)) + " arm");
+      }
     } else {
       learning::JointPlaceResult joint = learning::joint_place(query, cups);
       map = std::move(joint.place.map);
       arms = "[" + quoted_arm(joint.place.arms[0]) + ", " + quoted_arm(joint.place.arms[1]) + "]";
+      if (pictures) {
+        for (size_t c = 0; c < cups.size(); ++c) {
+          const Arm a = joint.place.arms[c];
+          shown.push_back(learning::object_place(query, cups[c], a).map);
+          titles.push_back("cup " + std::to_string(c + 1) + ", " + learning::arm_name(a) + " arm");
+        }
+        shown.push_back(map);
+        titles.push_back("joint");
+      }
     }
   } catch (const std::exception& e) {
     throw InputError{e.what()};
   }
   const learning::MapCell best = map.argmax();
+  if (pictures) {
+    learning::MapScene scene;
+    scene.tables = query.tables;
+    for (size_t c = 0; c < cups.size(); ++c) {
+      learning::CupMark mark;
+      mark.position = cups[c].mean;
+      mark.covariance = cups[c].covariance;
+      if (cups.size() > 1) mark.label = "cup " + std::to_string(c + 1);
+      scene.cups.push_back(mark);
+    }
+    std::vector<learning::MapPanel> panels;
+    for (size_t i = 0; i < shown.size(); ++i) panels.push_back({&shown[i], scene, titles[i]});
+    std::string error;
+    if (!pictures->write_arplace_picture(panels, {}, png_file, error))
+      throw InputError{error.find(png_file) == std::string::npos ? png_file + ": " + error : error};
+  }
   if (!csv_file.empty()) {
     try {
       map.write_csv(csv_file);
     } catch (const std::exception& e) {
+      if (pictures) std::remove(png_file.c_str());  // all or nothing
       throw InputError{e.what()};
     }
   }

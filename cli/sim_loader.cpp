@@ -9,6 +9,8 @@ namespace arplan::cli {
 
 namespace {
 
+constexpr const char* kSimHint = " (is this build configured with -DARPLAN_BUILD_SIM=ON?)";
+
 std::string module_path(const char* variable, const char* file) {
   if (const char* path = std::getenv(variable); path && *path) return path;
   std::error_code ec;
@@ -20,12 +22,11 @@ std::string module_path(const char* variable, const char* file) {
 // The entry point `symbol` of the module, called; null with `error` set when it cannot be had.
 template <typename Module>
 const Module* open_module(const char* variable, const char* file, const char* symbol,
-                          const char* what, std::string& error) {
+                          const char* what, const char* hint, std::string& error) {
   const std::string path = module_path(variable, file);
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
-    error = std::string("cannot load the ") + what + " module: " + dlerror() +
-            " (is this build configured with -DARPLAN_BUILD_SIM=ON?)";
+    error = std::string("cannot load the ") + what + " module: " + dlerror() + hint;
     return nullptr;
   }
   using Entry = const Module* (*)();
@@ -44,7 +45,7 @@ const sim::SimModule* load_sim_module(std::string& error) {
   static const sim::SimModule* loaded = nullptr;
   if (!loaded) {
     loaded = open_module<sim::SimModule>("ARPLAN_SIM_MODULE", "libarplan_sim_module.so",
-                                         "arplan_sim_module", "simulator", error);
+                                         "arplan_sim_module", "simulator", kSimHint, error);
   }
   return loaded;
 }
@@ -53,7 +54,17 @@ const learning::LearnModule* load_learn_module(std::string& error) {
   static const learning::LearnModule* loaded = nullptr;
   if (!loaded) {
     loaded = open_module<learning::LearnModule>("ARPLAN_LEARN_MODULE", "libarplan_learn_module.so",
-                                                "arplan_learn_module", "learning", error);
+                                                "arplan_learn_module", "learning", kSimHint, error);
+  }
+  return loaded;
+}
+
+const learning::PicturesModule* load_pictures_module(std::string& error) {
+  static const learning::PicturesModule* loaded = nullptr;
+  if (!loaded) {
+    loaded = open_module<learning::PicturesModule>("ARPLAN_PICTURES_MODULE",
+                                                   "libarplan_pictures_module.so",
+                                                   "arplan_pictures_module", "pictures", "", error);
   }
   return loaded;
 }

@@ -78,7 +78,8 @@ if(ARPLAN_BUILD_SIM)
               $<TARGET_OBJECTS:arplan_sim_objects> $<TARGET_OBJECTS:arplan_sim_simbody>)
   target_include_directories(arplan_learn_module PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(arplan_learn_module PRIVATE arplan_arplace Eigen3::Eigen ${LIBSVM_LIBRARY}
-                        arplan_draw ${Simbody_LIBRARIES} fcl ccd Threads::Threads)
+                        arplan_learning_pictures arplan_draw ${Simbody_LIBRARIES} fcl ccd
+                        Threads::Threads)
   set_target_properties(arplan_learn_module PROPERTIES
     PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/arplan)
 endif()
@@ -114,3 +115,11 @@ add_library(arplan_learning_pictures STATIC
 )
 set_target_properties(arplan_learning_pictures PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(arplan_learning_pictures PUBLIC arplan_arplace arplan_draw)
+
+# Loaded by `rpl arplace --png` with dlopen (pictures_module.hpp): Cairo and the pictures without
+# the simulator, so rpl links no Cairo and a picture loads no Simbody. The online half's symbols
+# resolve against the rpl executable, as the other modules' do.
+add_library(arplan_pictures_module MODULE pictures_module.cpp)
+target_link_libraries(arplan_pictures_module PRIVATE arplan_learning_pictures)
+set_target_properties(arplan_pictures_module PROPERTIES
+  PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/arplan)

@@ -132,4 +132,11 @@ draw::PlotRow arplace_panels(const std::vector<MapPanel>& panels,
   return draw::PlotRow(std::move(plots));
 }
 
+void write_map_png(const ProbabilityMap& map, const std::string& path, const MapScene& scene,
+                   const MapPictureOptions& options) {
+  if (path.size() < 4 || path.compare(path.size() - 4, 4, ".png") != 0)
+    throw draw::DrawError(path + ": a map's PNG export needs a file name ending in .png");
+  arplace_picture(map, scene, options).save(path);
+}
+
 }  // namespace arplan::learning

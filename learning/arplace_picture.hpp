@@ -56,4 +56,10 @@ struct MapPanel {
 draw::PlotRow arplace_panels(const std::vector<MapPanel>& panels,
                              const MapPictureOptions& options = {});
 
+// ProbabilityMap's PNG export: the map as arplace_picture draws it, over `scene` (none by
+// default), written whole or not at all. DrawError for a path not ending in ".png", one that
+// cannot be written, or a map arplace_picture refuses.
+void write_map_png(const ProbabilityMap& map, const std::string& path, const MapScene& scene = {},
+                   const MapPictureOptions& options = {});
+
 }  // namespace arplan::learning

@@ -6,12 +6,16 @@
 #include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 
+#include "learning/boundary_picture.hpp"
 #include "learning/episodes.hpp"
 #include "learning/gsm_learning.hpp"
 #include "learning/learning_report.hpp"
+#include "learning/mode_picture.hpp"
+#include "learning/picture_marks.hpp"
 #include "sim/world_file.hpp"
 
 namespace arplan::learning {
@@ -20,7 +24,11 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: rpl learn --world W --arm left|right [--episodes N] [--seed S] [--threads N]\n"
-    "                 --out FILE [--experience FILE.csv | --from-experience FILE.csv]\n";
+    "                 --out FILE [--experience FILE.csv | --from-experience FILE.csv]\n"
+    "                 [--png FILE]\n"
+    "  --png  draw the learned boundaries of all training positions over their experience\n"
+    "         into FILE (the paper's Fig. 4), and the mean boundary with its first two modes\n"
+    "         into FILE with -modes before the extension (Fig. 6a); PNG, or SVG for .svg\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -28,7 +36,8 @@ struct UsageError : std::runtime_error {
 
 std::map<std::string, std::string> parse_flags(const std::vector<std::string>& args) {
   static const char* const kKnown[] = {"--world",   "--arm", "--episodes",   "--seed",
-                                       "--threads", "--out", "--experience", "--from-experience"};
+                                       "--threads", "--out", "--experience", "--from-experience",
+                                       "--png"};
   std::map<std::string, std::string> flags;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -69,6 +78,43 @@ void progress_bar(std::ostream& err, int done, int total) {
       << done << "/" << total << (done == total ? "\n" : "") << std::flush;
 }
 
+// learned-boundaries.png -> learned-boundaries-modes.png, in the same folder.
+std::string modes_path(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "-modes" + p.extension().string())).string();
+}
+
+bool picture_extension(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return ext == ".png" || ext == ".svg";
+}
+
+// Fig. 4 and Fig. 6a of what was learned, both files or neither. DrawError on failure.
+void write_pictures(const GsmLearning& learned, const TableGeometry& table,
+                    const std::string& path) {
+  std::vector<TrainingBoundary> positions;
+  for (const PositionModel& m : learned.positions) {
+    TrainingBoundary b;
+    b.cup = m.cup;
+    b.contour = m.boundary.points;
+    b.aligned = m.aligned;
+    for (size_t i = 0; i < m.robots.size(); ++i)
+      b.experience.push_back({m.robots[i], m.success[i]});
+    positions.push_back(std::move(b));
+  }
+  BoundaryPictureOptions boundaries;
+  boundaries.title = "learned boundaries, " + std::string(arm_name(learned.gsm.arm)) + " arm";
+  boundaries.table = pictures::in_edge_frame(table);
+  boundaries.experience = BoundaryPictureOptions::Experience::All;
+  boundary_picture(positions, boundaries).save(path);
+  try {
+    mode_picture(learned.gsm).save(modes_path(path));
+  } catch (...) {
+    std::filesystem::remove(path);
+    throw;
+  }
+}
+
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -97,6 +143,9 @@ int run_learn_command(const std::vector<std::string>& args, std::ostream& out, s
     rq.threads = static_cast<int>(count_flag(f, "--threads", 0, 1, 256));
     if (f.count("--experience") && f.count("--from-experience")) {
       throw UsageError("--experience and --from-experience exclude each other");
+    }
+    if (f.count("--png") && !picture_extension(f.at("--png"))) {
+      throw UsageError("--png expects a file ending in .png or .svg, got '" + f.at("--png") + "'");
     }
     if (f.count("--from-experience") && (f.count("--episodes") || f.count("--threads"))) {
       throw UsageError(
@@ -146,7 +195,17 @@ int run_learn_command(const std::vector<std::string>& args, std::ostream& out, s
     const auto fitting_start = std::chrono::steady_clock::now();
     const GsmLearning learned = learn_gsm(experience, options);
     const double fitting = seconds_since(fitting_start);
-    write_gsm(learned.gsm, out_path);
+    const auto png = f.find("--png");
+    if (png != f.end()) write_pictures(learned, setup.table, png->second);
+    try {
+      write_gsm(learned.gsm, out_path);
+    } catch (...) {
+      if (png != f.end()) {
+        std::filesystem::remove(png->second);
+        std::filesystem::remove(modes_path(png->second));
+      }
+      throw;
+    }
     char head[256];
     std::snprintf(head, sizeof head,
                   "rpl learn: world %s, cup-positions %s, %s arm, seed %llu (%.2f s simulating, "
@@ -155,6 +214,8 @@ int run_learn_command(const std::vector<std::string>& args, std::ostream& out, s
                   static_cast<unsigned long long>(experience.seed), simulating, fitting);
     out << head << statistics_report(learned.gsm.stats, learned.gsm.kept_modes()) << "wrote "
         << out_path << "\n";
+    if (png != f.end())
+      out << "wrote " << png->second << " and " << modes_path(png->second) << "\n";
     return 0;
   } catch (const sim::WorldFileError& e) {
     err << "rpl learn: " << e.what() << "\n";
@@ -163,6 +224,8 @@ int run_learn_command(const std::vector<std::string>& args, std::ostream& out, s
   } catch (const LearnError& e) {
     err << "rpl learn: " << e.what() << "\n";
   } catch (const GsmError& e) {
+    err << "rpl learn: " << e.what() << "\n";
+  } catch (const draw::DrawError& e) {
     err << "rpl learn: " << e.what() << "\n";
   }
   return 1;
