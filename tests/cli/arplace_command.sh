@@ -2,7 +2,8 @@
 # rpl arplace end to end over the hand-built circle GSMs of tests/conformance/data (the left
 # arm succeeds within 0.3 m of the cup plus (0.15, -0.55)): the JSON line for one cup, an arm,
 # two cups with their arms, a world's tables, the CSV; and each bad input's one clear error,
-# with nothing written. Then rpl run --locations and rpl trace --gsm with the Listing 1 query.
+# with nothing written; --png's pictures (one map, panels) through the pictures module, which
+# rpl itself does not link. Then rpl run --locations and rpl trace --gsm with the Listing 1 query.
 set -u
 RPL=$1
 ROOT=$2
@@ -28,15 +29,50 @@ head -1 "$out/map.csv" | grep -q '^x,y,probability$' || fail "no CSV header"
 line=$("$RPL" arplace --cup -0.2,0.1 "${G[@]}" --world "$WORLD") || fail "--world exited $?"
 [[ $line =~ $json$left ]] || fail "--world: $line"
 
-# Bad input: exit 1 (2 for usage), one line naming the input, no CSV written.
+# --png: a whole PNG of the size the picture has (one map; the panels three times as wide).
+png_size() {  # FILE -> "WIDTH HEIGHT", or nothing when FILE is not a PNG
+  python3 -c 'import struct, sys
+d = open(sys.argv[1], "rb").read()
+if d[:8] == b"\x89PNG\r\n\x1a\n" and d[12:16] == b"IHDR" and d[-8:-4] == b"IEND":
+    print(*struct.unpack(">II", d[16:24]))' "$1"
+}
+ldd "$RPL" | grep -qi cairo && fail "rpl links Cairo: $(ldd "$RPL" | grep -i cairo)"
+"$RPL" arplace --cup -0.2,0.1,0.0004,0,0.0004 --arm left "${G[@]}" --png "$out/one.png" \
+  >"$out/o" || fail "--png exited $?"
+[[ $(cat "$out/o") =~ $json$left ]] || fail "--png changed the answer: $(cat "$out/o")"
+read -r w1 h1 <<<"$(png_size "$out/one.png")"
+[ "${w1:-0}" -gt 300 ] && [ "${h1:-0}" -gt 200 ] || fail "one cup: not a whole PNG"
+"$RPL" arplace --cup -0.2,0.1 --cup 0.2,0.1 "${G[@]}" --png "$out/two.png" >/dev/null ||
+  fail "two cups --png exited $?"
+read -r w2 h2 <<<"$(png_size "$out/two.png")"
+[ "${w2:-0}" -gt $((2 * w1)) ] || fail "two cups: not three panels side by side ($w2 x $h2)"
+"$RPL" arplace --cup -0.2,0.1 --arm both "${G[@]}" --png "$out/both.svg" >/dev/null ||
+  fail "--arm both --png exited $?"
+[ "$(grep -c '^<svg\|</svg>' "$out/both.svg")" -ge 1 ] || fail "--arm both: no SVG"
+ARPLAN_PICTURES_MODULE=$out/none.so "$RPL" arplace --cup 0,0.1 "${G[@]}" --png "$out/m.png" \
+  >"$out/o" 2>"$out/e"
+[ $? -eq 1 ] && grep -q "cannot load the pictures module" "$out/e" && [ ! -e "$out/m.png" ] ||
+  fail "a missing pictures module: $(cat "$out/e")"
+"$RPL" arplace --cup 0,0.1 "${G[@]}" --png "$out/no/dir/m.png" --csv "$out/m.csv" >"$out/o" 2>"$out/e"
+[ $? -eq 1 ] && [ "$(wc -l <"$out/e")" -eq 1 ] && grep -q "cannot write $out/no/dir/m.png" "$out/e" ||
+  fail "an unwritable --png: $(cat "$out/e")"
+[ ! -s "$out/o" ] && [ ! -e "$out/m.csv" ] || fail "an unwritable --png wrote output"
+"$RPL" arplace --cup 0,0.1 "${G[@]}" --png "$out/m.png" --csv "$out/no/dir/m.csv" >"$out/o" 2>"$out/e"
+[ $? -eq 1 ] && [ ! -e "$out/m.png" ] && [ ! -s "$out/o" ] ||
+  fail "an unwritable --csv left the PNG: $(cat "$out/e")"
+"$RPL" arplace --cup 0,0.1 "${G[@]}" --png "$out/m.jpeg" >"$out/o" 2>"$out/e"
+[ $? -eq 1 ] && grep -q "m.jpeg" "$out/e" && [ ! -e "$out/m.jpeg" ] || fail "--png m.jpeg: $(cat "$out/e")"
+
+# Bad input: exit 1 (2 for usage), one line naming the input, no CSV or PNG written.
 bad() {  # STATUS PATTERN ARGS...
   local status=$1 pattern=$2
   shift 2
-  "$RPL" arplace "$@" --csv "$out/bad.csv" >"$out/o" 2>"$out/e"
+  "$RPL" arplace "$@" --csv "$out/bad.csv" --png "$out/bad.png" >"$out/o" 2>"$out/e"
   local got=$?
   [ "$got" -eq "$status" ] || fail "arplace $*: exit $got, expected $status: $(cat "$out/e")"
   grep -qE -- "$pattern" "$out/e" || fail "arplace $*: $(cat "$out/e")"
-  [ ! -s "$out/o" ] && [ ! -e "$out/bad.csv" ] || fail "arplace $*: wrote output"
+  [ ! -s "$out/o" ] && [ ! -e "$out/bad.csv" ] && [ ! -e "$out/bad.png" ] ||
+    fail "arplace $*: wrote output"
 }
 bad 1 "the object at \(3.000, 3.000\) is on none of the 1 known table" --cup 3,3 "${G[@]}" --world "$WORLD"
 bad 1 "--cup 0,0.1,0.01,0.02,0.01: the covariance is not positive semi-definite" \

@@ -147,6 +147,30 @@ TEST(ArplacePicture, WritesWholePngAndSvgFilesAndNothingElse) {
   EXPECT_EQ(svg.rfind("</svg>"), svg.size() - std::string("</svg>\n").size());
 }
 
+TEST(WriteMapPng, WritesTheMapAsArplacePictureDrawsItWithOrWithoutAScene) {
+  PictureDir dir("arplan-write-map-png");
+  const ProbabilityMap m = ramp_map();
+  write_map_png(m, dir.file("bare.png"));
+  write_map_png(m, dir.file("scene.png"), kitchen_scene());
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"bare.png", "scene.png"}));
+  const draw::Plot p = arplace_picture(m, {});
+  const Png png(dir.file("bare.png"));
+  ASSERT_TRUE(png.ok());
+  EXPECT_EQ(png.width(), p.width());
+  EXPECT_EQ(png.height(), p.height());
+  expect_colour(png.at(p.to_pixel(centre_of(m, 50, 5))), draw::probability_colour(m.at(50, 5)),
+                "cell 50");
+  EXPECT_TRUE(Png(dir.file("scene.png")).ok());
+}
+
+TEST(WriteMapPng, RefusesOtherFormatsAndUnwritablePathsWritingNothing) {
+  PictureDir dir("arplan-write-map-png-bad");
+  EXPECT_THROW(write_map_png(ramp_map(), dir.file("map.svg")), draw::DrawError);
+  EXPECT_THROW(write_map_png(ramp_map(), dir.file("no/such/dir/map.png")), draw::DrawError);
+  EXPECT_THROW(write_map_png(ProbabilityMap(), dir.file("empty.png")), draw::DrawError);
+  EXPECT_TRUE(dir.entries().empty());
+}
+
 TEST(ArplacePicture, BadPathsAndBadInputAreDrawErrors) {
   PictureDir dir("arplan-arplace-picture-errors");
   const draw::Plot p = arplace_picture(ramp_map(), kitchen_scene());
