@@ -299,7 +299,9 @@ int run(const std::vector<std::string>& args) {
     std::vector<learning::MapPanel> panels;
     for (size_t i = 0; i < shown.size(); ++i) panels.push_back({&shown[i], scene, titles[i]});
     std::string error;
-    if (!pictures->write_arplace_picture(panels, {}, png_file, error))
+    learning::MapPictureOptions options;
+    options.fit = true;  // the 3 x 3 m grid is mostly empty: show the places and the cups
+    if (!pictures->write_arplace_picture(panels, options, png_file, error))
       throw InputError{error.find(png_file) == std::string::npos ? png_file + ": " + error : error};
   }
   if (!csv_file.empty()) {

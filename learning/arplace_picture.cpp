@@ -38,6 +38,38 @@ bool best_marked(const ProbabilityMap& m, const MapPictureOptions& o) {
   return o.mark_best && m.max() > 0;
 }
 
+// What the picture shows of `m`: all of it, or with `o.fit` the box round its shown cells, the
+// cups and the best place's robot, widened by the margin and cut to the map.
+struct View {
+  draw::Range x, y;
+};
+
+View view_of(const ProbabilityMap& m, const MapScene& scene, const MapPictureOptions& o) {
+  const draw::Range all_x = x_range(m), all_y = y_range(m);
+  if (!o.fit) return {all_x, all_y};
+  if (!(o.fit_margin >= 0) || !std::isfinite(o.fit_margin))
+    throw draw::DrawError("a map picture's fit margin must be finite and not negative");
+  std::vector<Eigen::Vector2d> shown;
+  for (int iy = 0; iy < m.ny(); ++iy) {
+    for (int ix = 0; ix < m.nx(); ++ix) {
+      if (m.at(ix, iy) >= o.hide_below && m.at(ix, iy) > 0) shown.push_back(m.centre(ix, iy));
+    }
+  }
+  for (const CupMark& c : scene.cups) shown.push_back(c.position);
+  if (best_marked(m, o)) {
+    const Eigen::Vector2d best = m.argmax().position;
+    shown.push_back(best - Eigen::Vector2d::Constant(o.robot_radius));
+    shown.push_back(best + Eigen::Vector2d::Constant(o.robot_radius));
+  }
+  if (shown.empty()) return {all_x, all_y};
+  const Extent e = extent_of(shown, o.fit_margin + m.resolution() / 2);
+  const draw::Range x{std::max(e.x.lo, all_x.lo), std::min(e.x.hi, all_x.hi)};
+  const draw::Range y{std::max(e.y.lo, all_y.lo), std::min(e.y.hi, all_y.hi)};
+  // Cups off the map: keep the whole map rather than an empty view.
+  if (!(x.hi > x.lo) || !(y.hi > y.lo)) return {all_x, all_y};
+  return {x, y};
+}
+
 // Everything but the page size: the axes, the map, the scene, the best place and, when
 // `side` says so, the colour bar, the legend and the notes right of the map.
 void draw_map(draw::Plot& p, const ProbabilityMap& m, const MapScene& scene,
@@ -97,7 +129,8 @@ draw::Plot arplace_picture(const ProbabilityMap& map, const MapScene& scene,
   notes.insert(notes.end(), o.notes.begin(), o.notes.end());
   o.notes = notes;
   const bool best = best_marked(map, o);
-  return equal_aspect_page(x_range(map), y_range(map), o.data_width, [&](draw::Plot& p) {
+  const View view = view_of(map, scene, o);
+  return equal_aspect_page(view.x, view.y, o.data_width, [&](draw::Plot& p) {
     draw_map(p, map, scene, o, o.title, true, has_ellipse(scene), best);
   });
 }
@@ -110,7 +143,8 @@ draw::PlotRow arplace_panels(const std::vector<MapPanel>& panels,
   bool ellipse = false, best = false;
   for (const MapPanel& panel : panels) {
     check_map(panel.map);
-    const draw::Range px = x_range(*panel.map), py = y_range(*panel.map);
+    const View v = view_of(*panel.map, panel.scene, options);
+    const draw::Range px = v.x, py = v.y;
     x = {std::min(x.lo, px.lo), std::max(x.hi, px.hi)};
     y = {std::min(y.lo, py.lo), std::max(y.hi, py.hi)};
     ellipse = ellipse || has_ellipse(panel.scene);

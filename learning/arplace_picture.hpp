@@ -37,6 +37,11 @@ struct MapPictureOptions {
   int data_width = 560;            // pixels across the map itself; its height follows
   double hide_below = 0.01;        // cells below this stay blank
   std::vector<std::string> notes;  // extra lines under the legend
+  // Show only the part of the map round what matters, as the paper's Fig. 8 does: the cells at
+  // or above `hide_below`, the cups and the robot at the best place, `fit_margin` metres
+  // beyond them (within the map). Otherwise the whole map.
+  bool fit = false;
+  double fit_margin = 0.25;
 };
 
 // One map. DrawError for an empty map, a bad covariance or a page out of range.

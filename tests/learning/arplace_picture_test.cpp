@@ -147,6 +147,38 @@ TEST(ArplacePicture, WritesWholePngAndSvgFilesAndNothingElse) {
   EXPECT_EQ(svg.rfind("</svg>"), svg.size() - std::string("</svg>\n").size());
 }
 
+TEST(ArplacePicture, FitShowsOnlyTheShownCellsTheCupsAndTheRobotWithTheMargin) {
+  // 3 x 3 m, all zero but a 0.2 m square of cells round (0.5, -0.8).
+  ProbabilityMap m({-1.5 + 0.0125, -1.5 + 0.0125}, 0.025, 120, 120);
+  for (int iy = 0; iy < m.ny(); ++iy) {
+    for (int ix = 0; ix < m.nx(); ++ix) {
+      if ((m.centre(ix, iy) - Eigen::Vector2d(0.5, -0.8)).cwiseAbs().maxCoeff() < 0.1)
+        m.at(ix, iy) = 0.6f;
+    }
+  }
+  MapScene scene = kitchen_scene();  // a cup at (0.2, 0.2)
+  MapPictureOptions o;
+  o.mark_best = false;
+  const draw::Plot whole = arplace_picture(m, scene, o);
+  o.fit = true;
+  o.fit_margin = 0.1;
+  const draw::Plot fitted = arplace_picture(m, scene, o);
+  // The view is x in [0.1, 0.7], y in [-1.0, 0.3] (cells, cup and margin): at one width in
+  // pixels, a metre is 3 / 0.6 = 5 times as long as on the whole map.
+  const auto metre = [](const draw::Plot& p) {
+    return p.to_pixel({1, 0}).x - p.to_pixel({0, 0}).x;
+  };
+  EXPECT_NEAR(metre(fitted) / metre(whole), 3.0 / 0.625, 0.1);
+  PictureDir dir("arplan-arplace-picture-fit");
+  fitted.save(dir.file("fit.png"));
+  const Png png(dir.file("fit.png"));
+  ASSERT_TRUE(png.ok());
+  expect_colour(png.at(fitted.to_pixel({0.5, -0.8})), draw::probability_colour(0.6),
+                "a shown cell");
+  o.fit_margin = -1;
+  EXPECT_THROW(arplace_picture(m, scene, o), draw::DrawError);
+}
+
 TEST(WriteMapPng, WritesTheMapAsArplacePictureDrawsItWithOrWithoutAScene) {
   PictureDir dir("arplan-write-map-png");
   const ProbabilityMap m = ramp_map();
