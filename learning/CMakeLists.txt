@@ -79,8 +79,8 @@ if(ARPLAN_BUILD_SIM)
   # For the tests, benchmarks and C++ hosts.
   add_library(arplan_learning_offline STATIC $<TARGET_OBJECTS:arplan_learning_offline_objects>)
   target_include_directories(arplan_learning_offline PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-  target_link_libraries(arplan_learning_offline PUBLIC arplan_arplace arplan_sim arplan_draw Eigen3::Eigen
-                        ${LIBSVM_LIBRARY})
+  target_link_libraries(arplan_learning_offline PUBLIC arplan_arplace arplan_sim arplan_draw
+                        arplan_learning_pictures Eigen3::Eigen ${LIBSVM_LIBRARY})
 
   # Loaded by `rpl learn` with dlopen (learn_module.hpp): the simulator's objects, the offline
   # half's and the GSM file code in one module, so rpl's start-up loads none of them. As with the
