@@ -212,8 +212,14 @@ int run_learn_command(const std::vector<std::string>& args, std::ostream& out, s
                   "%.2f s fitting)\n",
                   world.name.c_str(), setup.position_set.c_str(), arm_text.c_str(),
                   static_cast<unsigned long long>(experience.seed), simulating, fitting);
-    out << head << statistics_report(learned.gsm.stats, learned.gsm.kept_modes()) << "wrote "
-        << out_path << "\n";
+    char fixed[200];
+    std::snprintf(fixed, sizeof fixed,
+                  "  FIXED's offset (the best in this experience): (%.3f, %.3f) from the cup in "
+                  "the edge frame, %.1f %% success\n",
+                  learned.gsm.fixed_offset.x(), learned.gsm.fixed_offset.y(),
+                  100 * learned.gsm.fixed_offset_success_rate);
+    out << head << statistics_report(learned.gsm.stats, learned.gsm.kept_modes()) << fixed
+        << "wrote " << out_path << "\n";
     if (png != f.end())
       out << "wrote " << png->second << " and " << modes_path(png->second) << "\n";
     return 0;

@@ -98,10 +98,10 @@ draw::Plot mode_picture(const Gsm& gsm, const ModePictureOptions& o) {
     p.legend(legend);
     p.note(format("solid: +%g·√λ, dashed: −%g·√λ", o.k, o.k));
     for (int i = 0; i < modes; ++i) {
-      p.note(format("λ%.0f = %.3g m², %.0f %% of the energy", i + 1, lambda[i],
+      p.note(format("λ%.0f = %.3g m², %.1f %% of the energy", i + 1, lambda[i],
                     energy > 0 ? 100 * lambda[i] / energy : 0));
     }
-    p.note(format("%.0f modes kept, %.0f %% of the energy", gsm.kept_modes(),
+    p.note(format("%.0f modes kept, %.1f %% of the energy", gsm.kept_modes(),
                   100 * gsm.stats.energy_kept));
   });
 }
