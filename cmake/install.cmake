@@ -1,5 +1,6 @@
 # `cmake --install` and the CMake package a host finds with find_package(arplan CONFIG): the
-# static libraries as arplan::draw, runtime, stdlib, interpreter, prolog, plans (and sim when built),
+# static libraries as arplan::draw, runtime, stdlib, interpreter, prolog, plans, arplace (the
+# online ARPLACE, Eigen only) and sim when built,
 # their headers under include/arplan/ in the source tree's folder layout, and rpl with the
 # simulator module it loads (bin/ and lib/arplan/, the relative place rpl looks in). The Lisp
 # halves of the libraries are compiled in, so no Lisp file is installed.
@@ -9,8 +10,8 @@ include(CMakePackageConfigHelpers)
 set(ARPLAN_INSTALL_INCLUDEDIR ${CMAKE_INSTALL_INCLUDEDIR}/arplan)
 set(ARPLAN_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/arplan)
 
-set(arplan_exported_libraries draw runtime stdlib interpreter prolog plans)
-set(arplan_header_folders draw runtime stdlib embedding reasoning/prolog plans)
+set(arplan_exported_libraries draw runtime stdlib interpreter prolog plans arplace)
+set(arplan_header_folders draw runtime stdlib embedding reasoning/prolog plans learning)
 if(ARPLAN_BUILD_SIM)
   list(APPEND arplan_exported_libraries sim)
   list(APPEND arplan_header_folders sim)
@@ -38,6 +39,7 @@ foreach(folder ${arplan_header_folders})
 endforeach()
 
 install(TARGETS rpl RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS arplan_pictures_module LIBRARY DESTINATION lib/arplan)
 if(ARPLAN_BUILD_SIM)
   install(TARGETS arplan_sim_module arplan_learn_module LIBRARY DESTINATION lib/arplan)
 endif()
