@@ -29,8 +29,9 @@ endforeach()
 
 # A sanitized build's libraries call the sanitizers' runtimes, so its hosts must link them too.
 if(ARPLAN_SANITIZE OR ARPLAN_FUZZ)
-  target_link_options(arplan_runtime INTERFACE
-                      $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+  foreach(name ${arplan_exported_libraries})
+    target_link_options(arplan_${name} INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
+  endforeach()
 endif()
 
 foreach(folder ${arplan_header_folders})
