@@ -2,9 +2,10 @@
 # of its own so that tests/sandbox probes the same natives.
 add_library(arplan_rpl_lisp STATIC rpl_lisp.cpp sim_loader.cpp)
 target_link_libraries(arplan_rpl_lisp PUBLIC arplan_interpreter arplan_prolog arplan_plans
-                      arplan_arplace_lisp PRIVATE ${CMAKE_DL_LIBS})
+                      arplan_arplace_lisp arplan_planner PRIVATE ${CMAKE_DL_LIBS})
 add_executable(rpl
   arplace_command.cpp
+  flaws_command.cpp
   golden_test_command.cpp
   main.cpp
   projection.cpp

@@ -21,6 +21,7 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
        rpl run PLAN.rpl --world WORLD.rpl [--seed N] [--trace FILE] [--dot FILE]
                 [--locations arplace|fixed]
        rpl trace TRACE.jsonl 'QUERY'
+       rpl flaws TRACE.jsonl [--plan FILE] [--class CLASS]
        rpl test DIR [--update]
        rpl arplace --cup X,Y[,SXX,SXY,SYY] [--cup ...] [options]
        rpl sim scenario|sweep|render ...
@@ -32,6 +33,7 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
   (no file, no -e)    start the interactive REPL
   run ...             project a plan in a simulated world and summarise the run
   trace ...           answer a Prolog query over a saved execution trace
+  flaws ...           the behaviour flaws in a saved execution trace
   test ...            golden-trace regression tests over a directory of plans
   arplace ...         where to stand to grasp cups: an ARPLACE map (rpl arplace --help)
   sim ...             the simulator on its own (rpl sim --help)
@@ -101,6 +103,7 @@ int run(int argc, char** argv) {
     if (command == "experiment") return run_learning(argc, argv, true);
     if (command == "run") return arplan::cli::run_command(rest);
     if (command == "trace") return arplan::cli::trace_command(rest);
+    if (command == "flaws") return arplan::cli::flaws_command(rest);
     if (command == "test") return arplan::cli::golden_test_command(rest);
     if (command == "arplace") return arplan::cli::arplace_command(rest);
   }

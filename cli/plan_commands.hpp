@@ -3,6 +3,7 @@
 //   rpl run PLAN.rpl --world W [--seed N] [--plan NAME] [--trace FILE] [--dot FILE]
 //           [--locations arplace|fixed]
 //   rpl trace FILE 'QUERY'
+//   rpl flaws FILE [--plan FILE] [--class CLASS]
 //   rpl test DIR [--update]
 //   rpl arplace --cup X,Y[,SXX,SXY,SYY] ... (the online ARPLACE, no simulator)
 #pragma once
@@ -14,6 +15,7 @@ namespace arplan::cli {
 
 int run_command(const std::vector<std::string>& args);
 int trace_command(const std::vector<std::string>& args);
+int flaws_command(const std::vector<std::string>& args);
 int golden_test_command(const std::vector<std::string>& args);
 int arplace_command(const std::vector<std::string>& args);
 

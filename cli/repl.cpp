@@ -58,6 +58,7 @@ constexpr const char* kHelp = R"(Type Lisp forms; input continues until the pare
   :load FILE    load a file of Lisp forms
   :time EXPR    evaluate EXPR and print how long it took
   :tasks        the task tree of the last top-level plan run
+  :flaws [CLASS] the behaviour flaws of the last top-level plan run
   :quit         leave (Ctrl-D too)
 Tab completes symbol names; Ctrl-C interrupts a running evaluation.
 To project plans: (use-world "examples/worlds/kitchen.rpl"), then call a top-level plan.
@@ -81,6 +82,25 @@ void evaluate(Interpreter& lisp, const std::string& code, bool timed) {
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "; " << ms << " ms\n";
   }
+}
+
+// The flaws find-flaws finds in the last run's trace, of CLASS and below when one is named.
+void list_flaws(Interpreter& lisp, const std::string& flaw_class) {
+  if (plans::PlanRuntime::of(lisp.runtime()).live_trace().events.empty()) {
+    std::cout << "no top-level plan has run yet\n";
+    return;
+  }
+  g_evaluating = 1;
+  try {
+    lisp.runtime().load_deferred(lisp.runtime().main());  // find-flaws is the planner's Lisp
+    Handle which = flaw_class.empty() ? lisp.nil() : lisp.symbol(flaw_class);
+    lisp.call("print-flaws", {lisp.call("find-flaws", {lisp.eval(":live"), which})});
+    std::cout.flush();
+  } catch (const Error& e) {
+    std::cout.flush();
+    std::cerr << e.what() << "\n";
+  }
+  g_evaluating = 0;
 }
 
 bool run_command(Interpreter& lisp, const std::string& line) {
@@ -110,6 +130,8 @@ bool run_command(Interpreter& lisp, const std::string& line) {
       std::cout << "no top-level plan has run yet\n";
     else
       std::cout << plans::format_task_table(trace);
+  } else if (command == ":flaws") {
+    list_flaws(lisp, arg.substr(0, arg.find_last_not_of(" \t") + 1));
   } else {
     std::cerr << "unknown command " << command << " (try :help)\n";
   }

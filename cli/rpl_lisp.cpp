@@ -3,6 +3,7 @@
 #include "cli/sim_loader.hpp"
 #include "learning/arplace_lisp.hpp"
 #include "plans/plans.hpp"
+#include "reasoning/planner/planner.hpp"
 #include "reasoning/prolog/prolog.hpp"
 
 namespace arplan::cli {
@@ -11,6 +12,7 @@ void install_rpl_lisp(Interpreter& lisp) {
   install_prolog(lisp.runtime());
   install_plans(lisp.runtime());
   learning::install_arplace_lisp(lisp.runtime());
+  planner::install_planner(lisp.runtime());
   define_use_world(lisp);
 }
 
