@@ -40,7 +40,7 @@ class TraceSwitch {
   std::optional<plans::Trace> saved_;
 };
 
-// (%call-with-trace SOURCE THUNK): SOURCE is a trace file's name or :live.
+// (call-with-trace SOURCE THUNK): SOURCE is a trace file's name or :live.
 Value call_with_trace(Ctx& cx, const Value* a, int) {
   plans::PlanRuntime& plans = plans::PlanRuntime::of(cx.rt);
   std::optional<plans::Trace> loaded;
@@ -51,7 +51,7 @@ Value call_with_trace(Ctx& cx, const Value* a, int) {
     } catch (const std::exception& e) {
       message = e.what();
     }
-    if (!loaded) simple_error(cx, "find-flaws: " + message);
+    if (!loaded) simple_error(cx, "call-with-trace: " + message);
   } else if (a[0].bits() != cx.rt.keyword("live").bits()) {
     type_error(cx, a[0], "a trace file name (a string) or :live");
   }
@@ -68,8 +68,8 @@ Value call_with_trace(Ctx& cx, const Value* a, int) {
 void install_planner(Runtime& rt) {
   rt.define_native("%form-source", form_source, 1,
                    "(%form-source FORM): where FORM was read, \"file:line:col\", or nil.");
-  rt.define_native("%call-with-trace", call_with_trace, 2,
-                   "(%call-with-trace SOURCE THUNK): calls THUNK with the trace predicates "
+  rt.define_native("call-with-trace", call_with_trace, 2,
+                   "(call-with-trace SOURCE THUNK): calls THUNK with the trace predicates "
                    "answering over SOURCE, a trace file's name or :live, then puts back the "
                    "trace they answered over before.",
                    NativeAccess::FileSystem);

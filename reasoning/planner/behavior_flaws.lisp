@@ -117,7 +117,7 @@
 
 (defun %def-behavior-flaw (name options source)
   (unless (and (symbolp name) name (not (keywordp name)))
-    (%flaw-definition-error name "the name must be a symbol"))
+    (%flaw-definition-error name "the name must be a symbol, not nil or a keyword"))
   (when (eq name 'behavior-flaw)
     (%flaw-definition-error name "behavior-flaw is the root class and cannot be redefined"))
   (when (%improper-list-p options)
@@ -215,7 +215,7 @@ the order its query found them; answers about the same tasks are one flaw."
   (let ((root (or class 'behavior-flaw)))
     (%known-flaw-class root 'find-flaws)
     (if trace
-        (%call-with-trace trace (lambda () (%find-flaws root)))
+        (call-with-trace trace (lambda () (%find-flaws root)))
         (%find-flaws root))))
 
 (defun print-flaws (flaws &optional (stream *standard-output*))
