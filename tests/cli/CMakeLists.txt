@@ -53,6 +53,10 @@ if(ARPLAN_BUILD_SIM)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_commands.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.plan_commands PROPERTIES PASS_REGULAR_EXPRESSION
                        "all rpl plan command checks passed")
+  add_test(NAME cli.flaws_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flaws_command.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.flaws_command PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl flaws checks passed")
 endif()
 
 if(ARPLAN_BUILD_SIM)
