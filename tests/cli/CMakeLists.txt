@@ -29,6 +29,13 @@ add_test(NAME cli.library_error_names_the_eval_form
          COMMAND ${expect_exit} 1 "^-e:1:1: error: make-designator: the class 1 is not a symbol$"
                  $<TARGET_FILE:rpl> -e "(make-designator 1 nil)")
 
+# The planner's Lisp loads on first need, not at start-up (reasoning/planner/README.md).
+add_test(NAME cli.planner_lisp_loads_on_first_need
+         COMMAND ${expect_exit} 0 "^nil$" $<TARGET_FILE:rpl> -e "(boundp '%*flaw-classes*)")
+add_test(NAME cli.planner_lisp_loads_for_find_flaws
+         COMMAND ${expect_exit} 0 "^t$" $<TARGET_FILE:rpl>
+                 -e "(progn (find-flaws) (boundp '%*flaw-classes*))")
+
 add_test(NAME cli.step_budget_flag
          COMMAND ${expect_exit} 1 "step budget exhausted" $<TARGET_FILE:rpl> --max-steps 1000
                  -e "(loop)")
