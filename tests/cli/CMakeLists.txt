@@ -29,6 +29,13 @@ add_test(NAME cli.library_error_names_the_eval_form
          COMMAND ${expect_exit} 1 "^-e:1:1: error: make-designator: the class 1 is not a symbol$"
                  $<TARGET_FILE:rpl> -e "(make-designator 1 nil)")
 
+# The planner's Lisp loads on first need, not at start-up (reasoning/planner/README.md).
+add_test(NAME cli.planner_lisp_loads_on_first_need
+         COMMAND ${expect_exit} 0 "^nil$" $<TARGET_FILE:rpl> -e "(boundp '%*flaw-classes*)")
+add_test(NAME cli.planner_lisp_loads_for_find_flaws
+         COMMAND ${expect_exit} 0 "^t$" $<TARGET_FILE:rpl>
+                 -e "(progn (find-flaws) (boundp '%*flaw-classes*))")
+
 add_test(NAME cli.step_budget_flag
          COMMAND ${expect_exit} 1 "step budget exhausted" $<TARGET_FILE:rpl> --max-steps 1000
                  -e "(loop)")
@@ -53,6 +60,10 @@ if(ARPLAN_BUILD_SIM)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/plan_commands.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.plan_commands PROPERTIES PASS_REGULAR_EXPRESSION
                        "all rpl plan command checks passed")
+  add_test(NAME cli.flaws_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flaws_command.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.flaws_command PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl flaws checks passed")
 endif()
 
 if(ARPLAN_BUILD_SIM)
