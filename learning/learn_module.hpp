@@ -17,8 +17,7 @@ struct LearnModule {
   // `rpl learn ...` (see learn_command.hpp).
   int (*run_command)(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
   // `rpl experiment ...` (see experiment_command.hpp).
-  int (*run_experiment)(const std::vector<std::string>& args, std::ostream& out,
-                        std::ostream& err);
+  int (*run_experiment)(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 };
 
 }  // namespace arplan::learning

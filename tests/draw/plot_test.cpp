@@ -1,7 +1,6 @@
 // The drawing library's files, read back: PNGs with Cairo's own reader, SVGs as text.
 #include "draw/plot.hpp"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,63 +8,21 @@
 #include <fstream>
 #include <sstream>
 
+#include "picture_files.hpp"
+
 namespace arplan::draw {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& name) : path(fs::temp_directory_path() / name) {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(path)) names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
+using testing::Png;
+using testing::read_all;
+using testing::Rgb;
+using TempDir = testing::PictureDir;
 
-struct Rgb {
-  int r, g, b;
-};
-
-// A PNG read back with Cairo: its size and its pixels.
-class Png {
- public:
-  explicit Png(const std::string& path) : s_(cairo_image_surface_create_from_png(path.c_str())) {}
-  ~Png() { cairo_surface_destroy(s_); }
-  bool ok() const { return cairo_surface_status(s_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(s_); }
-  int height() const { return cairo_image_surface_get_height(s_); }
-  Rgb at(Point p) const {
-    cairo_surface_flush(s_);
-    const unsigned char* row = cairo_image_surface_get_data(s_) +
-                               static_cast<int>(p.y) * cairo_image_surface_get_stride(s_);
-    const uint32_t v = reinterpret_cast<const uint32_t*>(row)[static_cast<int>(p.x)];
-    return {static_cast<int>(v >> 16 & 255), static_cast<int>(v >> 8 & 255),
-            static_cast<int>(v & 255)};
-  }
-
- private:
-  cairo_surface_t* s_;
-};
-
-void expect_colour(Rgb got, Colour want, const std::string& where) {
-  EXPECT_NEAR(got.r, want.r * 255, 2) << where;
-  EXPECT_NEAR(got.g, want.g * 255, 2) << where;
-  EXPECT_NEAR(got.b, want.b * 255, 2) << where;
-}
-
-std::string read_all(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// To two levels a channel: these pixels are not blended with anything under them.
+void expect_pixel(Rgb got, Colour want, const std::string& where) {
+  testing::expect_colour(got, want, where, 2);
 }
 
 size_t count(const std::string& text, const std::string& what) {
@@ -94,7 +51,7 @@ TEST(Png, HasThePageSizeAndEachCellInItsProbabilityColour) {
     for (int ix = 0; ix < 4; ++ix) {
       // Off the cell's centre, where a grid line could run under it.
       const Point at = p.to_pixel({0.5 + ix + 0.2, 0.5 + iy + 0.15});
-      expect_colour(png.at(at), probability_colour(values[iy * 4 + ix]),
+      expect_pixel(png.at(at), probability_colour(values[iy * 4 + ix]),
                     "cell " + std::to_string(ix) + "," + std::to_string(iy));
     }
   }
@@ -107,8 +64,8 @@ TEST(Png, CellsBelowTheThresholdOrNaNStayBlank) {
   p.heatmap({{0.5, 0.5}, 1.0, 2, 1, values}, 0.1);
   p.save(dir.file("m.png"));
   const Png png(dir.file("m.png"));
-  expect_colour(png.at(p.to_pixel({0.3, 0.3})), colours::white, "below the threshold");
-  expect_colour(png.at(p.to_pixel({1.3, 0.3})), colours::white, "NaN");
+  expect_pixel(png.at(p.to_pixel({0.3, 0.3})), colours::white, "below the threshold");
+  expect_pixel(png.at(p.to_pixel({1.3, 0.3})), colours::white, "NaN");
 }
 
 TEST(Png, CategoryCellsKeepTheirOwnColours) {
@@ -117,10 +74,10 @@ TEST(Png, CategoryCellsKeepTheirOwnColours) {
   p.cells({-0.5, -0.5}, 1.0, 2, 2, {colours::red, colours::blue, colours::green, {0, 0, 0, 0}});
   p.save(dir.file("c.png"));
   const Png png(dir.file("c.png"));
-  expect_colour(png.at(p.to_pixel({-0.5, -0.5})), colours::red, "south-west");
-  expect_colour(png.at(p.to_pixel({0.5, -0.5})), colours::blue, "south-east");
-  expect_colour(png.at(p.to_pixel({-0.5, 0.5})), colours::green, "north-west");
-  expect_colour(png.at(p.to_pixel({0.5, 0.5})), colours::white, "north-east, transparent");
+  expect_pixel(png.at(p.to_pixel({-0.5, -0.5})), colours::red, "south-west");
+  expect_pixel(png.at(p.to_pixel({0.5, -0.5})), colours::blue, "south-east");
+  expect_pixel(png.at(p.to_pixel({-0.5, 0.5})), colours::green, "north-west");
+  expect_pixel(png.at(p.to_pixel({0.5, 0.5})), colours::white, "north-east, transparent");
 }
 
 TEST(Png, ShapesLandWhereTheirDataCoordinatesSay) {
@@ -132,13 +89,13 @@ TEST(Png, ShapesLandWhereTheirDataCoordinatesSay) {
   p.horizontal_line(5, {colours::red, 3});
   p.save(dir.file("s.png"));
   const Png png(dir.file("s.png"));
-  expect_colour(png.at(p.to_pixel({2, 2})), colours::blue, "circle");
-  expect_colour(png.at(p.to_pixel({2.5, 2.5})), colours::blue, "inside the circle");
-  expect_colour(png.at(p.to_pixel({2.9, 2.9})), colours::white, "outside the circle");
-  expect_colour(png.at(p.to_pixel({7, 7})), colours::green, "rectangle");
-  expect_colour(png.at(p.to_pixel({7.9, 7.9})), colours::green, "along the turned length");
-  expect_colour(png.at(p.to_pixel({7.9, 6.1})), colours::white, "across the turned width");
-  expect_colour(png.at(p.to_pixel({3, 5})), colours::red, "horizontal line");
+  expect_pixel(png.at(p.to_pixel({2, 2})), colours::blue, "circle");
+  expect_pixel(png.at(p.to_pixel({2.5, 2.5})), colours::blue, "inside the circle");
+  expect_pixel(png.at(p.to_pixel({2.9, 2.9})), colours::white, "outside the circle");
+  expect_pixel(png.at(p.to_pixel({7, 7})), colours::green, "rectangle");
+  expect_pixel(png.at(p.to_pixel({7.9, 7.9})), colours::green, "along the turned length");
+  expect_pixel(png.at(p.to_pixel({7.9, 6.1})), colours::white, "across the turned width");
+  expect_pixel(png.at(p.to_pixel({3, 5})), colours::red, "horizontal line");
 }
 
 TEST(Png, EqualAspectKeepsAMetreAsLongAcrossAsUp) {
@@ -290,9 +247,9 @@ TEST(PlotRow, PutsThePlotsSideBySideOnOnePage) {
   ASSERT_TRUE(png.ok());
   EXPECT_EQ(png.width(), 460);
   EXPECT_EQ(png.height(), 180);
-  expect_colour(png.at(left), colours::red, "left plot");
-  expect_colour(png.at(right), colours::blue, "right plot");
-  expect_colour(png.at({100, 170}), colours::white, "below the shorter plot");
+  expect_pixel(png.at(left), colours::red, "left plot");
+  expect_pixel(png.at(right), colours::blue, "right plot");
+  expect_pixel(png.at({100, 170}), colours::white, "below the shorter plot");
   row.save(dir.file("row.svg"));
   EXPECT_NE(read_all(dir.file("row.svg")).find("<svg"), std::string::npos);
   EXPECT_THROW(row.save(dir.file("row.gif")), DrawError);

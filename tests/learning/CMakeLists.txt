@@ -41,5 +41,6 @@ add_executable(learning_picture_tests
 )
 target_link_libraries(learning_picture_tests PRIVATE arplan_learning_pictures PkgConfig::CAIRO
   GTest::gtest_main)
-target_include_directories(learning_picture_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(learning_picture_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${PROJECT_SOURCE_DIR}/tests/draw)
 gtest_discover_tests(learning_picture_tests DISCOVERY_TIMEOUT 60)

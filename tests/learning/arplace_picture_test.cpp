@@ -11,6 +11,7 @@ namespace arplan::learning {
 namespace {
 
 using namespace testing;
+using namespace draw::testing;
 using pictures::kEllipse;
 using pictures::kInk;
 using pictures::kRobot;

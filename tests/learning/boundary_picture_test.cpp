@@ -12,6 +12,7 @@ namespace arplan::learning {
 namespace {
 
 using namespace testing;
+using namespace draw::testing;
 using Experience = BoundaryPictureOptions::Experience;
 
 // A square of side 0.4 round `centre`, counter-clockwise, as `n` points from its south-west

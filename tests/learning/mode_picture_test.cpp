@@ -14,6 +14,7 @@ namespace arplan::learning {
 namespace {
 
 using namespace testing;
+using namespace draw::testing;
 
 // circle_gsm's modes move the circle: mode 0 in x, mode 1 in y, by sqrt(1 / 20) per unit of
 // weight; with lambda = 0.04 and 0.03 and k = 2 the circle moves 2 * 0.2 / sqrt(20) m in x and

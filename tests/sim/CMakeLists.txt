@@ -19,4 +19,5 @@ add_executable(sim_tests
 target_link_libraries(sim_tests PRIVATE arplan_sim PkgConfig::CAIRO GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_tests PRIVATE ARPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/draw)
 gtest_discover_tests(sim_tests DISCOVERY_TIMEOUT 60)

@@ -3,12 +3,12 @@
 // written whole or not at all.
 #include "sim/map_render.hpp"
 
-#include <cairo.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 
+#include "picture_files.hpp"
 #include "sim_test_worlds.hpp"
 
 namespace arplan::sim {
@@ -26,25 +26,7 @@ SweepRequest small_request() {
   return rq;
 }
 
-// Reads a PNG back; `at` gives one pixel's colour in 0..255.
-class Png {
- public:
-  explicit Png(const std::string& path) : s_(cairo_image_surface_create_from_png(path.c_str())) {}
-  ~Png() { cairo_surface_destroy(s_); }
-  bool ok() const { return cairo_surface_status(s_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(s_); }
-  bool is(draw::Point p, draw::Colour c) const {
-    const unsigned char* row = cairo_image_surface_get_data(s_) +
-                               static_cast<int>(p.y) * cairo_image_surface_get_stride(s_);
-    const uint32_t v = reinterpret_cast<const uint32_t*>(row)[static_cast<int>(p.x)];
-    return std::abs(static_cast<int>(v >> 16 & 255) - c.r * 255) <= 2 &&
-           std::abs(static_cast<int>(v >> 8 & 255) - c.g * 255) <= 2 &&
-           std::abs(static_cast<int>(v & 255) - c.b * 255) <= 2;
-  }
-
- private:
-  cairo_surface_t* s_;
-};
+using draw::testing::Png;
 
 // One directory per test, since ctest runs the tests of one executable side by side.
 struct TempDir {
@@ -75,7 +57,7 @@ TEST(Pictures, EachSuccessCellShowsTheSuccessColour) {
   for (int iy = 0; iy < m.ny; ++iy) {
     for (int ix = 0; ix < m.nx; ++ix) {
       const Vec2 c = m.centre(ix, iy);
-      const bool green = img.is(plot.to_pixel({c.x, c.y}), ok);
+      const bool green = img.near(plot.to_pixel({c.x, c.y}), ok, 0, 2);
       if (m.at(ix, iy) == Reason::None) {
         shown += green;
       } else {
@@ -115,10 +97,10 @@ TEST(Pictures, TheWorldShowsFloorWallsTablesAndTheRobot) {
   plot.save(png);
   const Png img(png);
   ASSERT_TRUE(img.ok());
-  EXPECT_TRUE(img.is(plot.to_pixel({-1.5, 1.5}), {0.94, 0.92, 0.87})) << "the floor";
-  EXPECT_TRUE(img.is(plot.to_pixel({-2.05, 0}), {0.27, 0.27, 0.31})) << "the west wall";
-  EXPECT_TRUE(img.is(plot.to_pixel({-0.6, 0.6}), draw::colours::table_wood)) << "the table";
-  EXPECT_FALSE(img.is(plot.to_pixel({0, -1.2 - 0.1}), {0.94, 0.92, 0.87})) << "the robot";
+  EXPECT_TRUE(img.near(plot.to_pixel({-1.5, 1.5}), {0.94, 0.92, 0.87}, 0, 2)) << "the floor";
+  EXPECT_TRUE(img.near(plot.to_pixel({-2.05, 0}), {0.27, 0.27, 0.31}, 0, 2)) << "the west wall";
+  EXPECT_TRUE(img.near(plot.to_pixel({-0.6, 0.6}), draw::colours::table_wood, 0, 2)) << "the table";
+  EXPECT_FALSE(img.near(plot.to_pixel({0, -1.2 - 0.1}), {0.94, 0.92, 0.87}, 0, 2)) << "the robot";
 }
 
 TEST(Pictures, AreWrittenWholeOrNotAtAll) {

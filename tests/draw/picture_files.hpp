@@ -1,5 +1,6 @@
-// Reading the learning layer's pictures back in tests: a temporary directory per test, PNG
-// pixels through Cairo's own reader, and colour comparisons that allow for antialiasing.
+// Reading pictures back in tests (the drawing library's, the simulator's, the learning layer's):
+// a temporary directory per test, PNG pixels through Cairo's own reader, and colour comparisons
+// that allow for antialiasing.
 #pragma once
 
 #include <cairo.h>
@@ -15,7 +16,7 @@
 
 #include "draw/plot.hpp"
 
-namespace arplan::learning::testing {
+namespace arplan::draw::testing {
 
 namespace fs = std::filesystem;
 
@@ -96,4 +97,4 @@ inline std::string read_all(const std::string& path) {
   return s.str();
 }
 
-}  // namespace arplan::learning::testing
+}  // namespace arplan::draw::testing
