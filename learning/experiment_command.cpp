@@ -2,8 +2,6 @@
 // progress bar to `err` when that is a terminal.
 #include "learning/experiment_command.hpp"
 
-#include <unistd.h>
-
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +15,7 @@
 #include "learning/pla4man_experiment.hpp"
 #include "learning/sim_geometry.hpp"
 #include "sim/navigation_noise.hpp"
+#include "sim/progress_bar.hpp"
 #include "sim/world_file.hpp"
 #include "sim/world_reader.hpp"
 
@@ -127,14 +126,6 @@ std::string fixed(double v, int decimals) {
   return t;
 }
 
-void progress_bar(std::ostream& err, int done, int total) {
-  constexpr int kWidth = 40;
-  const int filled =
-      total > 0 ? static_cast<int>(static_cast<long>(done) * kWidth / total) : kWidth;
-  err << "\rsimulating [" << std::string(filled, '#') << std::string(kWidth - filled, ' ') << "] "
-      << done << "/" << total << (done == total ? "\n" : "") << std::flush;
-}
-
 int joint_distance(const std::vector<std::string>& args, std::ostream& out) {
   const Flags f = parse_flags(
       args, {"--world", "--gsm", "--cup-sigma", "--threshold", "--samples", "--seed", "--png"});
@@ -225,11 +216,8 @@ int pla4man_vs_fixed(const std::vector<std::string>& args, std::ostream& out, st
   }
   rq.robot = robot_pose_error(world, rq.cups[1], edge);
 
-  Pla4manProgress progress;
-  if (&err == &std::cerr && ::isatty(STDERR_FILENO)) {
-    progress = [&err](int done, int total) { progress_bar(err, done, total); };
-  }
-  const std::vector<Pla4manLevel> levels = pla4man_vs_fixed(world, gsm, rq, progress);
+  const std::vector<Pla4manLevel> levels =
+      pla4man_vs_fixed(world, gsm, rq, sim::terminal_progress(err));
 
   out << "rpl experiment pla4man-vs-fixed: world " << world.name << ", " << arm_name(rq.arm)
       << " arm, " << rq.episodes << " episodes per method and level, seed " << rq.seed << "\n";

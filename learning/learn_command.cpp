@@ -1,7 +1,5 @@
 #include "learning/learn_command.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <charconv>
 #include <chrono>
@@ -16,6 +14,7 @@
 #include "learning/learning_report.hpp"
 #include "learning/mode_picture.hpp"
 #include "learning/picture_marks.hpp"
+#include "sim/progress_bar.hpp"
 #include "sim/world_file.hpp"
 
 namespace arplan::learning {
@@ -68,14 +67,6 @@ std::string need(const std::map<std::string, std::string>& f, const std::string&
   const auto it = f.find(name);
   if (it == f.end()) throw UsageError("missing " + name);
   return it->second;
-}
-
-void progress_bar(std::ostream& err, int done, int total) {
-  constexpr int kWidth = 40;
-  const int filled =
-      total > 0 ? static_cast<int>(static_cast<long>(done) * kWidth / total) : kWidth;
-  err << "\rsimulating [" << std::string(filled, '#') << std::string(kWidth - filled, ' ') << "] "
-      << done << "/" << total << (done == total ? "\n" : "") << std::flush;
 }
 
 // learned-boundaries.png -> learned-boundaries-modes.png, in the same folder.
@@ -177,11 +168,7 @@ int run_learn_command(const std::vector<std::string>& args, std::ostream& out, s
                          setup.position_set + " has " + std::to_string(setup.cups.size()));
       }
     } else {
-      EpisodeProgress progress;
-      if (&err == &std::cerr && ::isatty(STDERR_FILENO)) {
-        progress = [&err](int done, int total) { progress_bar(err, done, total); };
-      }
-      experience = collect_experience(world, setup, rq, progress);
+      experience = collect_experience(world, setup, rq, sim::terminal_progress(err));
       simulating = seconds_since(start);
       if (const auto to = f.find("--experience"); to != f.end()) {
         write_experience(experience, to->second);

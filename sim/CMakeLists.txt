@@ -40,6 +40,7 @@ add_library(arplan_sim_objects OBJECT
   navigation.cpp
   parallel_episodes.cpp
   perception.cpp
+  progress_bar.cpp
   projection.cpp
   scenario.cpp
   sim_command.cpp

@@ -2,8 +2,6 @@
 // and the progress bar go to `err`, the bar only when that is std::cerr on a terminal.
 #include "sim/sim_command.hpp"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -17,6 +15,7 @@
 #include "plans/trace_io.hpp"
 #include "sim/map_render.hpp"
 #include "sim/navigation.hpp"
+#include "sim/progress_bar.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sim_world.hpp"
 #include "sim/sweep.hpp"
@@ -198,13 +197,6 @@ int scenario(const std::vector<std::string>& args, std::ostream& out) {
   return 0;
 }
 
-void progress_bar(std::ostream& err, int done, int total) {
-  constexpr int kWidth = 40;
-  const int filled = total > 0 ? done * kWidth / total : kWidth;
-  err << "\r[" << std::string(filled, '#') << std::string(kWidth - filled, ' ') << "] " << done
-      << "/" << total << (done == total ? "\n" : "") << std::flush;
-}
-
 int sweep(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const Flags f = parse_flags(args, 1,
                               {"--world", "--cup", "--arm", "--png", "--csv", "--seed", "--threads",
@@ -236,10 +228,7 @@ int sweep(const std::vector<std::string>& args, std::ostream& out, std::ostream&
   if (f.count("--cup-name")) rq.cup_name = f.at("--cup-name");
   const WorldSpec world =
       with_cup_at(load_world_file(world_path), rq.cup_name, rq.cup, "--cup " + need(f, "--cup"));
-  const bool tty = &err == &std::cerr && ::isatty(STDERR_FILENO);
-  SweepProgress progress;
-  if (tty) progress = [&err](int done, int total) { progress_bar(err, done, total); };
-  const SuccessMap map = sweep_success_map(world, rq, progress);
+  const SuccessMap map = sweep_success_map(world, rq, terminal_progress(err));
   try {
     render_success_map(world, map).save(png);
   } catch (const draw::DrawError& e) {
