@@ -2,7 +2,6 @@
 
 #include <sys/stat.h>
 
-#include <charconv>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -175,33 +174,21 @@ Value arplace_merge(Ctx& cx, const Value* a, int n) {
   return wrap(cx, owned.release());
 }
 
-// A cell's probability as the decimal its float stands for (0.97, not 0.9700000286102295).
-double probability_value(float p) {
-  char text[32];
-  const auto end = std::to_chars(text, text + sizeof text, p).ptr;
-  double v = p;
-  std::from_chars(text, end, v);
-  return v;
-}
-
-// A cell centre to the nanometre, so that -0.075 prints as -0.075, not -0.07500000000000018.
-double coordinate_value(double x) { return std::round(x * 1e9) / 1e9; }
-
 // (%arplace-best MAP): ((x y theta) probability).
 Value arplace_best(Ctx& cx, const Value* a, int) {
   const MapObject& m = map_of(cx, a[0], "arplace-best");
   const MapCell best = m.map.argmax();
   StackMark mark(cx);
-  Value& pose = cx.push(floats(cx, {coordinate_value(best.position.x()),
-                                    coordinate_value(best.position.y()), m.map.heading}));
-  return cx.rt.list({pose, cx.rt.make_float(probability_value(best.probability))});
+  Value& pose = cx.push(floats(cx, {rounded_coordinate(best.position.x()),
+                                    rounded_coordinate(best.position.y()), m.map.heading}));
+  return cx.rt.list({pose, cx.rt.make_float(decimal_probability(best.probability))});
 }
 
 Value arplace_sample(Ctx& cx, const Value* a, int) {
   const char* who = "arplace-sample";
   MapObject& m = map_of(cx, a[0], who);
   const Eigen::Vector2d p = with_lisp_errors(cx, who, [&] { return m.map.sample(m.rng); });
-  return floats(cx, {coordinate_value(p.x()), coordinate_value(p.y()), m.map.heading});
+  return floats(cx, {rounded_coordinate(p.x()), rounded_coordinate(p.y()), m.map.heading});
 }
 
 Value arplace_probability(Ctx& cx, const Value* a, int) {
@@ -209,7 +196,7 @@ Value arplace_probability(Ctx& cx, const Value* a, int) {
   const MapObject& m = map_of(cx, a[0], who);
   const Eigen::Vector2d p(real(cx, a[1], who, "a coordinate x (a finite number)"),
                           real(cx, a[2], who, "a coordinate y (a finite number)"));
-  return cx.rt.make_float(probability_value(static_cast<float>(m.map.probability(p))));
+  return cx.rt.make_float(decimal_probability(static_cast<float>(m.map.probability(p))));
 }
 
 Value arplace_arm(Ctx& cx, const Value* a, int) {

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "learning/arplace_lisp.hpp"
+#include "learning/place_query.hpp"
 #include "plans/plan_runtime.hpp"
 #include "reasoning/prolog/native_predicates.hpp"
 #include "runtime/printer.hpp"
@@ -107,13 +108,14 @@ Value location_term(Ctx& cx, const JointPlace& place, const TracedBelief& a,
   const MapCell best = place.map.argmax();
   StackMark mark(cx);
   Value& pose = cx.push(Value::nil());
-  for (double x : {place.map.heading, best.position.y(), best.position.x()})
+  for (double x : {place.map.heading, rounded_coordinate(best.position.y()),
+                   rounded_coordinate(best.position.x())})
     pose = rt.cons(rt.make_float(x), pose);
   Value& arms =
       cx.push(rt.list({rt.list({sexp(cx, a.object), rt.keyword(arm_name(place.arms[0]))}),
                        rt.list({sexp(cx, b.object), rt.keyword(arm_name(place.arms[1]))})}));
   return rt.list({rt.keyword("pose"), pose, rt.keyword("probability"),
-                  rt.make_float(best.probability), rt.keyword("arms"), arms});
+                  rt.make_float(decimal_probability(best.probability)), rt.keyword("arms"), arms});
 }
 
 Answers optimized_action_location(PredicateCall& call) {

@@ -1,5 +1,7 @@
 #include "learning/place_query.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 
 namespace arplan::learning {
@@ -66,5 +68,15 @@ JointPlaceResult joint_place(const PlaceQuery& query, const std::vector<ObjectBe
   result.place = merge_objects(per_object);
   return result;
 }
+
+double decimal_probability(float p) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, p).ptr;
+  double v = p;
+  std::from_chars(text, end, v);
+  return v;
+}
+
+double rounded_coordinate(double x) { return std::round(x * 1e9) / 1e9; }
 
 }  // namespace arplan::learning

@@ -46,4 +46,10 @@ JointPlaceResult joint_place(const PlaceQuery& query, const std::vector<ObjectBe
 TableGeometry table_under(const std::vector<TableGeometry>& tables,
                           const Eigen::Vector2d& position);
 
+// How the Lisp and Prolog bindings hand numbers of a map to plans: a cell's probability as the
+// decimal its float stands for (0.97, not 0.9700000286102295), and a cell centre to the
+// nanometre (-0.475, not -0.4750000000000001).
+double decimal_probability(float p);
+double rounded_coordinate(double x);
+
 }  // namespace arplan::learning
