@@ -52,7 +52,7 @@ TEST(Png, HasThePageSizeAndEachCellInItsProbabilityColour) {
       // Off the cell's centre, where a grid line could run under it.
       const Point at = p.to_pixel({0.5 + ix + 0.2, 0.5 + iy + 0.15});
       expect_pixel(png.at(at), probability_colour(values[iy * 4 + ix]),
-                    "cell " + std::to_string(ix) + "," + std::to_string(iy));
+                   "cell " + std::to_string(ix) + "," + std::to_string(iy));
     }
   }
 }
