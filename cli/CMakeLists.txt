@@ -26,6 +26,8 @@ add_dependencies(rpl arplan_pictures_module)
 if(ARPLAN_BUILD_SIM)
   add_dependencies(rpl arplan_sim_module arplan_learn_module)
   # World files for `rpl arplace --world`: plain parsing, no simulator (sim/CMakeLists.txt).
+  # and their tables seen as the online half's geometry (the learning module compiles it too).
   target_link_libraries(rpl PRIVATE arplan_world)
+  target_sources(rpl PRIVATE ${PROJECT_SOURCE_DIR}/learning/sim_geometry.cpp)
   target_compile_definitions(rpl PRIVATE ARPLAN_HAVE_WORLD_FILES=1)
 endif()

@@ -14,6 +14,7 @@
 #include "cli/sim_loader.hpp"
 #include "learning/place_query.hpp"
 #ifdef ARPLAN_HAVE_WORLD_FILES
+#include "learning/sim_geometry.hpp"
 #include "sim/world_file.hpp"
 #endif
 
@@ -123,16 +124,7 @@ std::vector<learning::TableGeometry> world_tables(const std::string& path) {
 #ifdef ARPLAN_HAVE_WORLD_FILES
   std::vector<learning::TableGeometry> tables;
   try {
-    for (const sim::Table& t : sim::load_world_file(path).tables) {
-      learning::TableGeometry g;
-      g.name = t.name;
-      g.centre = {t.pose.x, t.pose.y};
-      g.yaw = t.pose.theta;
-      g.length = t.length;
-      g.width = t.width;
-      g.height = t.height;
-      tables.push_back(g);
-    }
+    tables = learning::table_geometries(sim::load_world_file(path));
   } catch (const std::exception& e) {
     throw InputError{e.what()};
   }

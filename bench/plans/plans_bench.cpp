@@ -13,6 +13,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/cpu_time.hpp"
 #include "embedding/interpreter.hpp"
 #include "plans/plan_runtime.hpp"
 #include "plans/plans.hpp"
@@ -49,25 +50,8 @@ struct Lisp {
   Interpreter lisp;
 };
 
-// CPU time of this thread, which other users of the shared machine do not inflate.
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-// CPU seconds per call of `f`, over `calls` calls.
-template <typename F>
-double cpu_per_call(int calls, F f) {
-  const double t0 = thread_cpu_seconds();
-  for (int i = 0; i < calls; ++i) f();
-  return (thread_cpu_seconds() - t0) / calls;
-}
-
-double median(std::vector<double> xs) {
-  std::sort(xs.begin(), xs.end());
-  return xs[xs.size() / 2];
-}
+using arplan::bench::cpu_per_call;
+using arplan::bench::median;
 
 void projection_speed(const sim::WorldSpec& world) {
   Lisp l;

@@ -6,7 +6,6 @@
 
 #include <unistd.h>
 
-#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -16,31 +15,17 @@
 #include "learning/gsm.hpp"
 #include "plans/plans.hpp"
 #include "reasoning/prolog/prolog.hpp"
+#include "synthetic_gsm.hpp"
 
 namespace arplan::testing {
 
 inline learning::Gsm circle_model(learning::Arm arm, double radius = 0.3) {
-  learning::Gsm g;
-  g.arm = arm;
+  learning::Gsm g = learning::testing::circle_gsm(
+      radius, {arm == learning::Arm::Left ? 0.15 : -0.15, -0.55}, arm);
   g.training_table.name = "table-1";
-  g.training_table.centre = {0, 0.4};
-  const Eigen::Vector2d offset(arm == learning::Arm::Left ? 0.15 : -0.15, -0.55);
-  const int n = learning::kBoundaryPoints;
-  g.mean.resize(2 * n);
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * M_PI * i / n;
-    g.mean[i] = offset.x() + radius * std::cos(a);
-    g.mean[n + i] = offset.y() + radius * std::sin(a);
-  }
-  const double unit = 1 / std::sqrt(double(n));
-  g.modes = Eigen::MatrixXd::Zero(2 * n, 2);
-  g.modes.col(0).head(n).setConstant(unit);  // mode 0 moves the circle along x, mode 1 along y
-  g.modes.col(1).tail(n).setConstant(unit);
-  g.weights = Eigen::MatrixXd::Zero(3, 2);
-  g.weights(1, 0) = 1 / unit;
-  g.weights(2, 1) = 1 / unit;
   g.t_min = {-0.7, 0.05};
   g.t_max = {0.7, 0.6};
+  g.stats = {};
   g.stats.world = "hand-built";
   return g;
 }
