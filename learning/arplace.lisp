@@ -80,7 +80,8 @@ arm each: two values, the product map and the list of arms, one per object, in o
   "How many sampled poses follow the best one among an ARPLACE location's solutions.")
 
 (defvar *arplace-resolver-extrapolates* t
-  "When true, the resolver maps an object outside a GSM's training range, with a warning.")
+  "When true, the resolver maps an object outside a GSM's training range, with a warning, and
+optimized-action-location reasons about the place the resolver would have given.")
 
 (defvar *arplace-reconsider-fraction* 0.8
   "Least commitment: after a closer look, the robot moves again when the new map gives the
@@ -156,6 +157,13 @@ pose it reached less than this fraction of the new map's best probability.")
 (defun location-probability (location)
   "For a location resolved by ARPLACE: the probability of success at its best pose."
   (%location-data location :probability))
+
+;; The options optimized-action-location computes its maps with: those of the resolver, so a
+;; flaw is judged by the places the plan itself would take.
+(defun %optimized-location-options ()
+  (let ((*arplace-allow-extrapolation*
+          (or *arplace-allow-extrapolation* *arplace-resolver-extrapolates*)))
+    (%arplace-options)))
 
 ;;; Prolog: (optimized-action-location ?object-1 ?object-2 ?location) holds when the best
 ;;; joint place of the two objects (their beliefs in the trace) has a probability above this.

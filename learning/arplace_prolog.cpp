@@ -129,7 +129,7 @@ Answers optimized_action_location(PredicateCall& call) {
       if (i != j) pairs.emplace_back(i, j);
   if (pairs.empty()) return nullptr;
   StackMark mark(cx);
-  Value& options = cx.push(cx.call(Value::object(cx.rt.intern("%arplace-options")), {}));
+  Value& options = cx.push(cx.call(Value::object(cx.rt.intern("%optimized-location-options")), {}));
   const double least = threshold(cx, options);
   const PlaceQuery query = trace_query(cx, *trace, options);
   return [beliefs, pairs, query, least, next = size_t{0}](PredicateCall& c) mutable {

@@ -72,6 +72,7 @@ Task* Scheduler::make_task(Ctx& cx, Task* parent, Value name, Value thunk, Value
   t->path = rt_.cons(t->name, parent ? parent->path : Value::nil());
   const std::string path_text = TraceRecorder::sexp(cx, t->path);
   if (const CodeTree::Replacement* r = code_tree_.replacement(path_text)) {
+    t->replaced_code = t->code;
     t->thunk = r->thunk;
     t->code = r->code;
   }
@@ -366,6 +367,7 @@ void Scheduler::trace(Marker& m) const {
     m.mark(t->path);
     m.mark(t->thunk);
     m.mark(t->code);
+    m.mark(t->replaced_code);
     m.mark(t->result);
     m.mark(t->error);
     m.mark(t->object);

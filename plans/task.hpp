@@ -28,6 +28,7 @@ struct Task {
   Value path;    // its path: its name, then its parent's path
   Value thunk;   // the function it runs
   Value code;    // the form it was made from: its entry in the code tree
+  Value replaced_code;  // when a code-tree replacement runs instead: the code it replaced
   Value result;  // when succeeded
   Value error;   // the condition, when failed
   TaskStatus status = TaskStatus::Created;

@@ -64,6 +64,11 @@ Value current_task_path(Ctx& cx, const Value*, int) {
   return t ? t->path : Value::nil();
 }
 
+Value task_replaced_code(Ctx& cx, const Value*, int) {
+  Task* t = Scheduler::task_of(cx);
+  return t ? t->replaced_code : Value::nil();
+}
+
 Value sim_time(Ctx& cx, const Value*, int) { return cx.rt.make_float(plan_time(cx)); }
 
 Value wait_duration(Ctx& cx, const Value* a, int) {
@@ -123,6 +128,35 @@ Value task_code(Ctx& cx, const Value* a, int) {
   if (const CodeTree::Replacement* r = tree.replacement(path)) return r->code;
   auto it = tree.recorded().find(path);
   return it == tree.recorded().end() ? Value::nil() : it->second;
+}
+
+// ((PATH-TEXT CODE THUNK) ...): every replacement, so a planner can put back the ones it found.
+Value code_replacements(Ctx& cx, const Value*, int) {
+  StackMark mark(cx);
+  Value& list = cx.push(Value::nil());
+  Value& path = cx.push(Value::nil());
+  const auto& all = plans_of(cx).code_tree().replacements();
+  for (auto it = all.rbegin(); it != all.rend(); ++it) {
+    path = cx.rt.make_string(it->first);
+    path = cx.rt.list({path, it->second.code, it->second.thunk});
+    list = cx.rt.cons(path, list);
+  }
+  return list;
+}
+
+// (%set-code-replacements LIST): exactly the replacements of LIST, as %code-replacements gives.
+Value set_code_replacements(Ctx& cx, const Value* a, int) {
+  CodeTree& tree = plans_of(cx).code_tree();
+  std::vector<std::tuple<std::string, Value, Value>> entries;
+  for (Value p = a[0]; p.is_cons(); p = cdr(p)) {
+    Value e = car(p);
+    if (!e.is_cons() || !car(e).is(Type::String))
+      type_error(cx, e, "a replacement (PATH-TEXT CODE THUNK)");
+    entries.emplace_back(car(e).as<String>()->data, car(cdr(e)), car(cdr(cdr(e))));
+  }
+  tree.clear_replacements();
+  for (auto& [path, code, thunk] : entries) tree.replace(path, code, thunk);
+  return a[0];
 }
 
 Value clear_code_replacements(Ctx& cx, const Value*, int) {
@@ -187,6 +221,9 @@ void install_task_natives(Runtime& rt) {
                    "The id of the task running this code, or nil outside a plan.");
   rt.define_native("current-task-path", current_task_path, 0,
                    "The path of the task running this code, innermost first; nil outside a plan.");
+  rt.define_native("%task-replaced-code", task_replaced_code, 0,
+                   "The code the running task's replacement stands in for; nil when it runs its "
+                   "own code.");
   rt.define_native("sim-time", sim_time, 0, "The simulated clock of the current run, in seconds.");
   rt.define_native("wait-duration", wait_duration, 1,
                    "(wait-duration SECONDS): lets SECONDS of simulated time pass for this task.");
@@ -205,6 +242,10 @@ void install_task_natives(Runtime& rt) {
   rt.define_native("task-code", task_code, 1,
                    "(task-code PATH): the code the node at PATH runs: its replacement if it has "
                    "one, else what it ran in the last run.");
+  rt.define_native("%code-replacements", code_replacements, 0,
+                   "((PATH-TEXT CODE THUNK) ...): the code-tree replacements in place.");
+  rt.define_native("%set-code-replacements", set_code_replacements, 1,
+                   "(%set-code-replacements LIST): puts exactly LIST's replacements in place.");
   rt.define_native("clear-code-replacements", clear_code_replacements, 0,
                    "Forgets every replace-task-code.");
   rt.define_native("fail", fail, Arity::at_least(0),

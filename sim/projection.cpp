@@ -249,6 +249,19 @@ Value reset_projection(Ctx& cx, const Value*, int) {
   return Value::nil();
 }
 
+// (projection-seed [N]): the seed later top-level plans start from; with N, sets it, so a
+// planner projects one plan under several seeds without reading the world again.
+Value projection_seed(Ctx& cx, const Value* a, int n) {
+  Projection& p = projection_of(cx);
+  if (n == 1) {
+    const int64_t seed = as_fixnum(cx, a[0]);
+    if (seed < 0) type_error(cx, a[0], "a seed of at least 0");
+    p.seed = static_cast<uint64_t>(seed);
+    plans::PlanRuntime::of(cx.rt).run_header()["seed"] = seed;
+  }
+  return Value::fixnum(static_cast<int64_t>(p.seed));
+}
+
 // The world's tables as the plan layer's *supporting-planes* (plans/lisp/50-goals.lisp), written
 // as Lisp text and read back, which keeps every value rooted while the list is built.
 std::string lisp_float(double x) {
@@ -281,6 +294,9 @@ void install_projection(Runtime& rt, const WorldSpec& world, uint64_t seed) {
   plans.run_header()["seed"] = static_cast<int64_t>(seed);
   Value reset = rt.define_native("%reset-projection", reset_projection, 0,
                                  "Puts the projection world back as its file describes it.");
+  rt.define_native("projection-seed", projection_seed, Arity(0, 1),
+                   "(projection-seed [N]): the seed later top-level plans start from; with N, "
+                   "sets it.");
   run_on_main_stack(rt, [&] {
     Ctx& cx = rt.main();
     cx.call(Value::object(rt.intern("add-run-start-hook")), {reset});

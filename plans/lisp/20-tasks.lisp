@@ -224,7 +224,28 @@ added: hosts reset their world here, the plan layer its designator ids.")
        (%run-children :seq '((plan ,name)) (list (lambda () ,@body)) '((progn ,@body)) nil))
      ',name))
 
-(defun replace-task-code (path code)
-  "Makes the node at PATH run CODE (a form, evaluated with no lexical variables) instead of its
-own code, in every later run until clear-code-replacements."
-  (%replace-task-code path code (eval `(lambda () ,code))))
+(defun replace-task-code (path code &key matching)
+  "Makes the node at PATH run CODE instead of its own code, in every later run until
+clear-code-replacements. CODE is evaluated with no lexical variables but those of MATCHING: a
+pattern matched, each time the node runs, against the code it stands in for (a quoted argument
+matches its value), whose ?variables CODE sees bound, e.g. the node's designators."
+  (let ((variables (%pattern-variables matching)))
+    (%replace-task-code
+     path code
+     (eval (if matching
+               `(lambda ()
+                  (%record-replaced-goal)
+                  (let ((bindings (%match-code ',matching (%task-replaced-code))))
+                    (when (eq bindings :no-match)
+                      (error "the replacement at ~a expects code matching ~s, not ~s"
+                             (%trace-form (current-task-path)) ',matching
+                             (%trace-form (%task-replaced-code))))
+                    (let ,(mapcar (lambda (v) `(,v (cdr (assoc ',v bindings)))) variables)
+                      ,code)))
+               `(lambda () (%record-replaced-goal) ,code))))))
+
+;; A goal task (goal G) still stands for G when its code is replaced, so the trace says so.
+(defun %record-replaced-goal ()
+  (let ((name (first (current-task-path))))
+    (when (and (consp name) (eq (first name) 'goal))
+      (%record-goal (second name)))))

@@ -362,3 +362,15 @@ the base heading. The defaults suit the kitchen world, whose robot faces +y at t
         (list (well-in-reach-pose position arm))))))
 
 (register-designator-resolver 'location 'well-in-reach #'%well-in-reach-resolver)
+
+;;; A place given as a base pose: (a location (pose '(x y theta))) is that pose. Plan
+;;; transformations write the places they choose this way.
+(defun %pose-location-resolver (d)
+  (let ((pose (desig-prop-value d 'pose)))
+    (when pose
+      (unless (and (consp pose) (= (length pose) 3) (every #'realp pose))
+        (error 'designator-error :designator d
+               :reason (format nil "the pose ~s is not (x y theta)" pose)))
+      (list pose))))
+
+(register-designator-resolver 'location 'pose #'%pose-location-resolver)

@@ -43,6 +43,18 @@
         ((equal pattern datum) bindings)
         (t :no-match)))
 
+;; %match-pattern over code: where the code quotes an argument, (quote X), and the pattern does
+;; not, the pattern is matched against X, so (achieve (entity-picked-up ?object)) matches the
+;; code a goal task records, (achieve '(entity-picked-up #<designator>)).
+(defun %match-code (pattern code &optional bindings)
+  (cond ((eq bindings :no-match) :no-match)
+        ((and (consp code) (eq (car code) 'quote) (consp (cdr code)) (null (cddr code))
+              (not (and (consp pattern) (eq (car pattern) 'quote))))
+         (%match-code pattern (cadr code) bindings))
+        ((and (consp pattern) (consp code))
+         (%match-code (cdr pattern) (cdr code) (%match-code (car pattern) (car code) bindings)))
+        (t (%match-pattern pattern code bindings))))
+
 (defmacro declare-goal (name lambda-list &rest documentation)
   (unless (= (length lambda-list) 1)
     (error "declare-goal ~s: a goal takes one occasion, e.g. (declare-goal achieve (occasion))" name))
@@ -77,6 +89,12 @@
         ((consp occasion) (or (%goal-object (car occasion)) (%goal-object (cdr occasion))))
         (t nil)))
 
+;; The trace's goal event for the running task, which task-goal answers from. A goal task whose
+;; code a transformation replaced records it too (see replace-task-code): it still stands for
+;; its goal.
+(defun %record-goal (goal)
+  (%trace-event 'goal :goal (%trace-form goal) :object (%trace-form (%goal-object (second goal)))))
+
 (defun %run-goal (name occasion)
   (let ((goal (list name occasion)))
     (dolist (method (gethash name *goal-methods*)
@@ -86,8 +104,7 @@
           (return
             (%run-children :seq (list (list 'goal goal))
                            (list (lambda ()
-                                   (%trace-event 'goal :goal (%trace-form goal)
-                                                 :object (%trace-form (%goal-object occasion)))
+                                   (%record-goal goal)
                                    (funcall (cdr method) bindings)))
                            (list (list name (list 'quote occasion)))
                            nil)))))))

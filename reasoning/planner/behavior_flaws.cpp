@@ -1,6 +1,7 @@
 // The C++ half of behaviour flaws: where a definition was written (so its errors name the
 // user's file:line), and running a flaw search over a saved trace file or the live trace,
 // with the trace the predicates answered over put back afterwards.
+#include <chrono>
 #include <optional>
 
 #include "plans/plan_runtime.hpp"
@@ -12,6 +13,10 @@ namespace arplan::planner {
 
 extern const char* const k_behavior_flaws_lisp_source;  // behavior_flaws.lisp, embedded by CMake
 extern const char* const k_flaw_classes_lisp_source;    // flaw_classes.lisp
+extern const char* const k_transformation_rules_lisp_source;
+extern const char* const k_planning_loop_lisp_source;
+extern const char* const k_planning_report_lisp_source;
+extern const char* const k_shipped_rules_lisp_source;
 
 namespace {
 
@@ -63,6 +68,12 @@ Value call_with_trace(Ctx& cx, const Value* a, int) {
   return cx.call(a[1], {});
 }
 
+// Real time for the planning loop's timeout, in seconds from an arbitrary start.
+Value planner_seconds(Ctx& cx, const Value*, int) {
+  const auto since = std::chrono::steady_clock::now().time_since_epoch();
+  return cx.rt.make_float(std::chrono::duration<double>(since).count());
+}
+
 }  // namespace
 
 void install_planner(Runtime& rt) {
@@ -73,9 +84,17 @@ void install_planner(Runtime& rt) {
                    "answering over SOURCE, a trace file's name or :live, then puts back the "
                    "trace they answered over before.",
                    NativeAccess::FileSystem);
+  rt.define_native("%planner-seconds", planner_seconds, 0,
+                   "Real time in seconds from an arbitrary start, for the planner's timeout.");
   rt.defer_library("the planner", [](Ctx& cx) {
     eval_library_source(cx, k_behavior_flaws_lisp_source, "reasoning/planner/behavior_flaws.lisp");
     eval_library_source(cx, k_flaw_classes_lisp_source, "reasoning/planner/flaw_classes.lisp");
+    eval_library_source(cx, k_transformation_rules_lisp_source,
+                        "reasoning/planner/transformation_rules.lisp");
+    eval_library_source(cx, k_planning_loop_lisp_source, "reasoning/planner/planning_loop.lisp");
+    eval_library_source(cx, k_planning_report_lisp_source,
+                        "reasoning/planner/planning_report.lisp");
+    eval_library_source(cx, k_shipped_rules_lisp_source, "reasoning/planner/shipped_rules.lisp");
   });
 }
 

@@ -1,0 +1,260 @@
+;;;; The planning loop (the paper's Section VI.B): project the plan under several seeds, find
+;;;; its behaviour flaws, apply the rules that fix them, project each candidate under the same
+;;;; seeds, and keep the best candidate that is faster on average and succeeds as often, until
+;;;; nothing is left to fix, no rule helps, the iterations run out or the time is up.
+
+;;; A condition that ended a run is code that cannot run (a transformation's, say) unless it is
+;;; a plan failure, which is a result.
+(defun %code-error-p (condition)
+  (not (typep (if (typep condition 'task-error) (task-error-original condition) condition)
+              'plan-failure)))
+
+;;; One projection: (:seed S :status :succeeded|:failed|:error :duration SECONDS :message M).
+(defun %project-once (plan seed)
+  (projection-seed seed)
+  (handler-case (progn (funcall plan)
+                       (list :seed seed :status :succeeded :duration (sim-time) :message nil))
+    (serious-condition (c)
+      (list :seed seed :status (if (%code-error-p c) :error :failed) :duration (sim-time)
+            :message (format nil "~a" c)))))
+
+(defun %mean (numbers)
+  (if numbers (/ (reduce #'+ numbers) (length numbers)) 0.0))
+
+;;; A flaw as the report keeps it: plain data, which outlives the run it was found in.
+(defun %flaw-summary (flaw seed)
+  (list :class (flaw-class flaw) :classes (flaw-classes flaw) :tasks (flaw-tasks flaw)
+        :bindings (flaw-bindings flaw) :seed seed :source (flaw-source flaw)))
+
+;;; One evaluation of the plan as BASE (the replacements in place before planning) and
+;;; REPLACEMENTS make it: a projection per seed and, after each, the flaws no earlier seed's
+;;; run showed, with what each rule makes of them, applied at once while that run's trace and
+;;; code tree are the live ones. :complete is nil when the deadline came first.
+(defun %evaluate-plan (plan base replacements seeds rules deadline)
+  (%set-code-replacements base)
+  (install-replacements replacements)
+  (let ((runs nil) (flaws nil) (candidates nil) (seen nil) (complete t))
+    (dotimes (i seeds)
+      (when (> (%planner-seconds) deadline)
+        (setq complete nil)
+        (return))
+      (let ((run (%project-once plan (+ i 1))))
+        (push run runs)
+        (unless (eq (getf run :status) :error)
+          (dolist (flaw (find-flaws :live))
+            (let ((key (cons (flaw-class flaw) (flaw-tasks flaw))))
+              (unless (member key seen :test #'equal)
+                (push key seen)
+                (let ((summary (%flaw-summary flaw (getf run :seed))))
+                  (push summary flaws)
+                  (dolist (rule (rules-fixing flaw))
+                    (when (member rule rules)
+                      (push (list* :rule rule :flaw summary
+                                   (call-with-trace
+                                    :live (lambda () (apply-transformation-rule rule flaw))))
+                            candidates))))))))))
+    (setq runs (nreverse runs))
+    (list :replacements replacements
+          :runs runs
+          :mean-duration (%mean (mapcar (lambda (r) (getf r :duration)) runs))
+          :success-rate (if runs
+                            (/ (count :succeeded runs :key (lambda (r) (getf r :status)))
+                               (float (length runs)))
+                            0.0)
+          :error (find :error runs :key (lambda (r) (getf r :status)))
+          :complete complete
+          :flaws (nreverse flaws)
+          :candidates (nreverse candidates))))
+
+(defun %evaluation-summary (evaluation)
+  (list :mean-duration (getf evaluation :mean-duration)
+        :success-rate (getf evaluation :success-rate)
+        :durations (mapcar (lambda (r) (getf r :duration)) (getf evaluation :runs))
+        :statuses (mapcar (lambda (r) (string-downcase (symbol-name (getf r :status))))
+                          (getf evaluation :runs))))
+
+;;; The plan's replacements with NEW ones on top (a path replaced again keeps the newest).
+(defun %merge-replacements (old new)
+  (append (remove-if (lambda (r)
+                       (find (getf r :path) new :key (lambda (n) (getf n :path)) :test #'equal))
+                     old)
+          new))
+
+(defun %same-replacement-p (a b)
+  (and (equal (getf a :path) (getf b :path))
+       (equal (getf a :code) (getf b :code))
+       (equal (getf a :matching) (getf b :matching))))
+
+(defun %adds-nothing-p (current new)
+  (every (lambda (n) (find n current :test #'%same-replacement-p)) new))
+
+;;; Whether CANDIDATE's evaluation improves on CURRENT's: faster on average, succeeding as often.
+(defun %improves-p (candidate current)
+  (and (getf candidate :complete)
+       (not (getf candidate :error))
+       (< (getf candidate :mean-duration) (- (getf current :mean-duration) 1e-9))
+       (>= (getf candidate :success-rate) (getf current :success-rate))))
+
+(defun %percent (rate) (round (* 100 rate)))
+
+(defun %say (stream control &rest arguments)
+  (when stream (apply #'format stream control arguments)))
+
+(defun %describe-flaw (flaw)
+  (format nil "~a~@[ at task~p ~{~a~^ ~}~]" (getf flaw :class)
+          (and (getf flaw :tasks) (length (getf flaw :tasks))) (getf flaw :tasks)))
+
+(defun %candidate-verdict (candidate current evaluation)
+  (cond ((not (getf evaluation :complete)) (values :timed-out "the time ran out while projecting it"))
+        ((getf evaluation :error)
+         (values :rejected
+                 (format nil "its code fails to run (seed ~a): ~a"
+                         (getf (getf evaluation :error) :seed)
+                         (getf (getf evaluation :error) :message))))
+        ((%improves-p evaluation current) (values :improves nil))
+        ((< (getf evaluation :success-rate) (getf current :success-rate))
+         (values :rejected (format nil "it succeeds less often (~a% against ~a%)"
+                                   (%percent (getf evaluation :success-rate))
+                                   (%percent (getf current :success-rate)))))
+        (t (values :rejected
+                   (format nil "it is not faster (~,2f s against ~,2f s)"
+                           (getf evaluation :mean-duration) (getf current :mean-duration))))))
+
+(defun plan-transformationally (plan &key (seeds 10) (timeout 60) (max-iterations 10) rules
+                                          stream)
+  "Improves the top-level plan PLAN by transformational planning: projects it under seeds 1 to
+SEEDS, finds its behaviour flaws, applies the rules (RULES, default all) that fix them, projects
+each candidate under the same seeds, and keeps the fastest one that is faster on average and
+succeeds at least as often. Stops when no flaw is left, no rule helps, MAX-ITERATIONS are done
+or TIMEOUT seconds of real time have passed, and leaves the best plan's replacements in place.
+Prints each iteration on STREAM when given. Returns the report, a plist (see the README)."
+  (unless (member plan *top-level-plans*)
+    (error "plan-transformationally: ~s is not a top-level plan (the plans: ~{~a~^ ~})"
+           plan *top-level-plans*))
+  (unless (fboundp 'projection-seed)
+    (error "plan-transformationally: there is no world to project in; (use-world FILE) first"))
+  (unless (and (integerp seeds) (> seeds 0))
+    (error "plan-transformationally: :seeds must be a positive whole number, not ~s" seeds))
+  (unless (and (realp timeout) (> timeout 0))
+    (error "plan-transformationally: :timeout must be a positive number of seconds, not ~s"
+           timeout))
+  (unless (and (integerp max-iterations) (>= max-iterations 0))
+    (error "plan-transformationally: :max-iterations must be a whole number, not ~s"
+           max-iterations))
+  (dolist (r rules) (%known-rule r 'plan-transformationally))
+  (let* ((rules (or rules (transformation-rules)))
+         (started (%planner-seconds))
+         (deadline (+ started timeout))
+         (base (%code-replacements))
+         (saved-seed (projection-seed))
+         (projections 0)
+         (current nil) (original nil) (iterations nil) (stopped nil))
+    (flet ((evaluate (replacements)
+             (let ((e (%evaluate-plan plan base replacements seeds rules deadline)))
+               (incf projections (length (getf e :runs)))
+               e)))
+      (unwind-protect
+           (progn
+             (setq original (evaluate nil) current original)
+             (%say stream "~a, ~d seed~:p: mean ~,2f s, success ~a%~%" plan seeds
+                   (getf current :mean-duration) (%percent (getf current :success-rate)))
+             (when (getf current :error)
+               (error "plan-transformationally: ~a cannot run (seed ~a): ~a" plan
+                      (getf (getf current :error) :seed) (getf (getf current :error) :message)))
+             (unless (getf current :complete) (setq stopped :timeout))
+             (do ((k 1 (+ k 1))) (stopped)
+               (cond
+                 ((null (getf current :flaws)) (setq stopped :no-flaws))
+                 ((> k max-iterations) (setq stopped :max-iterations))
+                 (t
+                  (%say stream "iteration ~d~%" k)
+                  (let ((tried nil) (best nil))
+                    (dolist (flaw (getf current :flaws))
+                      (%say stream "  flaw ~a (~{~a~^ < ~})~%" (%describe-flaw flaw)
+                            (rest (getf flaw :classes))))
+                    (when (null (getf current :candidates))
+                      (%say stream "  no rule fixes these flaws~%"))
+                    (dolist (candidate (getf current :candidates))
+                      (let ((entry (list :rule (getf candidate :rule)
+                                         :flaw (getf candidate :flaw))))
+                        (cond
+                          (stopped (setf (getf entry :status) :not-tried))
+                          ((not (eq (getf candidate :status) :applied))
+                           (setf (getf entry :status) (getf candidate :status)
+                                 (getf entry :reason) (getf candidate :reason)))
+                          ((%adds-nothing-p (getf current :replacements)
+                                            (getf candidate :replacements))
+                           (setf (getf entry :status) :no-change
+                                 (getf entry :reason) "the plan already has this code"))
+                          (t
+                           (let* ((new (mapcar (lambda (r)
+                                                 (list* :rule (getf candidate :rule)
+                                                        :flaw (getf (getf candidate :flaw) :class)
+                                                        r))
+                                               (getf candidate :replacements)))
+                                  (evaluation (evaluate (%merge-replacements
+                                                         (getf current :replacements) new))))
+                             (multiple-value-bind (verdict reason)
+                                 (%candidate-verdict candidate current evaluation)
+                               (setf (getf entry :status) (if (eq verdict :improves) :improves verdict)
+                                     (getf entry :reason) reason
+                                     (getf entry :after) (%evaluation-summary evaluation))
+                               (when (eq verdict :timed-out) (setq stopped :timeout))
+                               (when (and (eq verdict :improves)
+                                          (or (null best)
+                                              (< (getf evaluation :mean-duration)
+                                                 (getf (cdr best) :mean-duration))))
+                                 (setq best (cons entry evaluation)))))))
+                        (%say stream "  rule ~a on ~a: ~a~@[: ~a~]~%" (getf entry :rule)
+                              (%describe-flaw (getf entry :flaw))
+                              (case (getf entry :status)
+                                (:improves (format nil "mean ~,2f s, success ~a%"
+                                                   (getf (getf entry :after) :mean-duration)
+                                                   (%percent (getf (getf entry :after) :success-rate))))
+                                (t (string-downcase (symbol-name (getf entry :status)))))
+                              (if (getf entry :after)
+                                  (and (not (eq (getf entry :status) :improves))
+                                       (format nil "~a (mean ~,2f s, success ~a%)" (getf entry :reason)
+                                               (getf (getf entry :after) :mean-duration)
+                                               (%percent (getf (getf entry :after) :success-rate))))
+                                  (getf entry :reason)))
+                        (push entry tried)))
+                    (when best (setf (getf (car best) :status) :accepted))
+                    (push (list :iteration k
+                                :before (%evaluation-summary current)
+                                :flaws (getf current :flaws)
+                                :candidates (nreverse tried)
+                                :applied (and best (getf (car best) :rule)))
+                          iterations)
+                    (cond (best
+                           (%say stream "  applied ~a: mean ~,2f s -> ~,2f s, success ~a% -> ~a%~%"
+                                 (getf (car best) :rule) (getf current :mean-duration)
+                                 (getf (cdr best) :mean-duration)
+                                 (%percent (getf current :success-rate))
+                                 (%percent (getf (cdr best) :success-rate)))
+                           (setq current (cdr best)))
+                          ((not stopped) (setq stopped :no-improvement))))))))
+        (projection-seed saved-seed)
+        (%set-code-replacements base)
+        (when current (install-replacements (getf current :replacements)))))
+    (let ((report (list :plan plan :seeds seeds :stopped stopped
+                        :original (%evaluation-summary original)
+                        :best (%evaluation-summary current)
+                        :replacements (getf current :replacements)
+                        :iterations (nreverse iterations)
+                        :projections projections
+                        :seconds (- (%planner-seconds) started))))
+      (%say stream "stopped: ~a~%" (%stop-reason stopped))
+      (%say stream "best: mean ~,2f s (~,2f s before), success ~a% (~a% before); ~d projections in ~,2f s~%"
+            (getf current :mean-duration) (getf original :mean-duration)
+            (%percent (getf current :success-rate)) (%percent (getf original :success-rate))
+            projections (getf report :seconds))
+      report)))
+
+(defun %stop-reason (stopped)
+  (case stopped
+    (:no-flaws "no behaviour flaw is left")
+    (:no-improvement "no rule improves the plan")
+    (:max-iterations "the iterations ran out")
+    (:timeout "the time ran out")
+    (t (format nil "~a" stopped))))
