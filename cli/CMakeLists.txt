@@ -6,11 +6,13 @@ target_link_libraries(arplan_rpl_lisp PUBLIC arplan_interpreter arplan_prolog ar
 add_executable(rpl
   arplace_command.cpp
   flaws_command.cpp
+  plan_command.cpp
   golden_test_command.cpp
   main.cpp
   projection.cpp
   repl.cpp
   run_command.cpp
+  text_diff.cpp
   trace_command.cpp
 )
 # The simulator module resolves the runtime's symbols against rpl itself (sim/sim_module.hpp).

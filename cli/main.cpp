@@ -22,6 +22,8 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
                 [--locations arplace|fixed]
        rpl trace TRACE.jsonl 'QUERY'
        rpl flaws TRACE.jsonl [--plan FILE] [--class CLASS]
+       rpl plan PLAN.rpl --world WORLD.rpl [--seeds N] [--timeout S] [--out NEW.rpl]
+                [--report FILE.json]
        rpl test DIR [--update]
        rpl arplace --cup X,Y[,SXX,SXY,SYY] [--cup ...] [options]
        rpl sim scenario|sweep|render ...
@@ -34,6 +36,7 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
   run ...             project a plan in a simulated world and summarise the run
   trace ...           answer a Prolog query over a saved execution trace
   flaws ...           the behaviour flaws in a saved execution trace
+  plan ...            improve a plan by transformational planning (rpl plan --help)
   test ...            golden-trace regression tests over a directory of plans
   arplace ...         where to stand to grasp cups: an ARPLACE map (rpl arplace --help)
   sim ...             the simulator on its own (rpl sim --help)
@@ -104,6 +107,7 @@ int run(int argc, char** argv) {
     if (command == "run") return arplan::cli::run_command(rest);
     if (command == "trace") return arplan::cli::trace_command(rest);
     if (command == "flaws") return arplan::cli::flaws_command(rest);
+    if (command == "plan") return arplan::cli::plan_command(rest);
     if (command == "test") return arplan::cli::golden_test_command(rest);
     if (command == "arplace") return arplan::cli::arplace_command(rest);
   }

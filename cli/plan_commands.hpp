@@ -4,6 +4,8 @@
 //           [--locations arplace|fixed]
 //   rpl trace FILE 'QUERY'
 //   rpl flaws FILE [--plan FILE] [--class CLASS]
+//   rpl plan PLAN.rpl --world W [--seeds N] [--timeout S] [--max-iterations K] [--out NEW.rpl]
+//            [--report FILE.json] [--plan NAME] [--locations arplace|fixed]
 //   rpl test DIR [--update]
 //   rpl arplace --cup X,Y[,SXX,SXY,SYY] ... (the online ARPLACE, no simulator)
 #pragma once
@@ -16,6 +18,7 @@ namespace arplan::cli {
 int run_command(const std::vector<std::string>& args);
 int trace_command(const std::vector<std::string>& args);
 int flaws_command(const std::vector<std::string>& args);
+int plan_command(const std::vector<std::string>& args);
 int golden_test_command(const std::vector<std::string>& args);
 int arplace_command(const std::vector<std::string>& args);
 

@@ -12,7 +12,7 @@ bool valid_location_strategy(const std::string& name) {
   return name == "arplace" || name == "fixed";
 }
 
-bool project(const ProjectionRequest& request, Projection& out, std::ostream& err) {
+bool load_plan(const ProjectionRequest& request, Projection& out, std::ostream& err) {
   if (!valid_location_strategy(request.locations)) {
     err << "rpl: unknown location strategy " << request.locations << " (arplace or fixed)\n";
     return false;
@@ -48,6 +48,12 @@ bool project(const ProjectionRequest& request, Projection& out, std::ostream& er
     err << e.what() << "\n";
     return false;
   }
+  return true;
+}
+
+bool project(const ProjectionRequest& request, Projection& out, std::ostream& err) {
+  if (!load_plan(request, out, err)) return false;
+  Interpreter& lisp = *out.lisp;
   plans::PlanRuntime& plans = plans::PlanRuntime::of(lisp.runtime());
   plans.run_header()["plan"] = out.plan;
   try {

@@ -32,6 +32,11 @@ struct Projection {
   const plans::Trace* trace = nullptr;
 };
 
+// Sets up an interpreter with the plan layer and the world, loads the plan file and checks that
+// the top-level plan to run exists (out.plan), without running it. False, having written why to
+// `err`, as for project.
+bool load_plan(const ProjectionRequest& request, Projection& out, std::ostream& err);
+
 // Sets up an interpreter with the plan layer and the world, loads the plan file and runs the
 // top-level plan. Returns false, having written why to `err`, when the run could not start
 // (no simulator, a bad world or plan file, no top-level plan); a plan that fails is a result.

@@ -9,14 +9,33 @@
   (not (typep (if (typep condition 'task-error) (task-error-original condition) condition)
               'plan-failure)))
 
-;;; One projection: (:seed S :status :succeeded|:failed|:error :duration SECONDS :message M).
+;;; One projection: (:seed S :status :succeeded|:failed|:error :duration SECONDS :message M
+;;; :warnings TEXT). What the run wrote on *error-output* (ARPLACE's extrapolation warnings) is
+;;; kept in the report rather than repeated for every seed. Tasks see global values, so the
+;;; capture is a setq undone however the run ends, not a let.
 (defun %project-once (plan seed)
   (projection-seed seed)
-  (handler-case (progn (funcall plan)
-                       (list :seed seed :status :succeeded :duration (sim-time) :message nil))
-    (serious-condition (c)
-      (list :seed seed :status (if (%code-error-p c) :error :failed) :duration (sim-time)
-            :message (format nil "~a" c)))))
+  (let* ((outcome nil)
+         (saved *error-output*)
+         (capture (make-string-output-stream))
+         (warnings
+           (unwind-protect
+                (progn
+                  (setq *error-output* capture)
+                  (setq outcome
+                        (handler-case
+                            (progn (funcall plan) (list :status :succeeded :message nil))
+                          (serious-condition (c)
+                            (list :status (if (%code-error-p c) :error :failed)
+                                  :message (format nil "~a" c)))))
+                  (get-output-stream-string capture))
+             (setq *error-output* saved))))
+    (list* :seed seed :duration (sim-time)
+           :warnings (and (> (length warnings) 0) warnings)
+           outcome)))
+
+(defun %warning-count (runs)
+  (count-if (lambda (r) (getf r :warnings)) runs))
 
 (defun %mean (numbers)
   (if numbers (/ (reduce #'+ numbers) (length numbers)) 0.0))
@@ -71,7 +90,9 @@
         :success-rate (getf evaluation :success-rate)
         :durations (mapcar (lambda (r) (getf r :duration)) (getf evaluation :runs))
         :statuses (mapcar (lambda (r) (string-downcase (symbol-name (getf r :status))))
-                          (getf evaluation :runs))))
+                          (getf evaluation :runs))
+        :messages (mapcar (lambda (r) (getf r :message)) (getf evaluation :runs))
+        :warnings (mapcar (lambda (r) (getf r :warnings)) (getf evaluation :runs))))
 
 ;;; The plan's replacements with NEW ones on top (a path replaced again keeps the newest).
 (defun %merge-replacements (old new)
@@ -245,6 +266,11 @@ Prints each iteration on STREAM when given. Returns the report, a plist (see the
                         :projections projections
                         :seconds (- (%planner-seconds) started))))
       (%say stream "stopped: ~a~%" (%stop-reason stopped))
+      (let ((warned (+ (%warning-count (getf original :runs))
+                       (if (eq current original) 0 (%warning-count (getf current :runs))))))
+        (when (> warned 0)
+          (%say stream "~d projection~:p of the original and the best plan wrote warnings (ARPLACE extrapolating, say); the report keeps them~%"
+                warned)))
       (%say stream "best: mean ~,2f s (~,2f s before), success ~a% (~a% before); ~d projections in ~,2f s~%"
             (getf current :mean-duration) (getf original :mean-duration)
             (%percent (getf current :success-rate)) (%percent (getf original :success-rate))

@@ -13,7 +13,7 @@ changed nothing. Appended to the plan's file, `rpl run` projects what the planne
     (if (null replacements)
         ""
         (with-output-to-string (s)
-          (format s "~%;;; Transformed by the planner over seeds 1 to ~d: ~a before, ~a after.~%"
+          (format s "~%;;; Transformed by the planner, over seeds 1 to ~d:~%;;;   ~a before,~%;;;   ~a after.~%"
                   (getf report :seeds) (%rate-text (getf report :original))
                   (%rate-text (getf report :best)))
           (dolist (r replacements)

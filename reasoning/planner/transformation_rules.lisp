@@ -167,6 +167,10 @@ other ?variables become the values the flaw and the transformation gave them."
                                  transformation)))))
     (eval form)))
 
+(defun %replaced-path-p (path)
+  (let ((text (prin1-to-string path)))
+    (and (find text (%code-replacements) :key #'first :test #'string=) t)))
+
 (defun apply-transformation-rule (name flaw)
   "Applies the rule NAME to FLAW, on the trace the trace predicates answer over and the code tree
 of the run it describes (the live one after a projection). Returns a plist: :status :applied
@@ -214,8 +218,11 @@ with :replacements ((:path PATH :code CODE :matching SCHEMA :task ID) ...), or :
                 (when (eq match :no-match)
                   (return-from apply
                     (%rule-outcome :not-applicable
-                                   :reason (format nil "the code of task ~a, ~s, does not match ~s"
-                                                   id (%trace-form code) schema))))
+                                   :reason (if (%replaced-path-p path)
+                                               (format nil "task ~a runs a replacement already, which does not match ~s"
+                                                       id schema)
+                                               (format nil "the code of task ~a, ~s, does not match ~s"
+                                                       id (%trace-form code) schema)))))
                 (setq matched match)
                 (push (list variable id path schema) tasks)))))
         (setq tasks (nreverse tasks))

@@ -64,6 +64,10 @@ if(ARPLAN_BUILD_SIM)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/flaws_command.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.flaws_command PROPERTIES PASS_REGULAR_EXPRESSION
                        "all rpl flaws checks passed")
+  add_test(NAME cli.planner_command
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/planner_command.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.planner_command PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl plan \\(planner\\) checks passed")
 endif()
 
 if(ARPLAN_BUILD_SIM)
