@@ -177,7 +177,8 @@ Prints each iteration on STREAM when given. Returns the report, a plist (see the
       (unwind-protect
            (progn
              (setq original (evaluate nil) current original)
-             (%say stream "~a, ~d seed~:p: mean ~,2f s, success ~a%~%" plan seeds
+             (%say stream "~a, ~:[~d of ~d seeds before the time ran out~;~*~d seed~:p~]: mean ~,2f s, success ~a%~%"
+                   plan (getf current :complete) (length (getf current :runs)) seeds
                    (getf current :mean-duration) (%percent (getf current :success-rate)))
              (when (getf current :error)
                (error "plan-transformationally: ~a cannot run (seed ~a): ~a" plan
@@ -217,9 +218,10 @@ Prints each iteration on STREAM when given. Returns the report, a plist (see the
                                                          (getf current :replacements) new))))
                              (multiple-value-bind (verdict reason)
                                  (%candidate-verdict candidate current evaluation)
-                               (setf (getf entry :status) (if (eq verdict :improves) :improves verdict)
-                                     (getf entry :reason) reason
-                                     (getf entry :after) (%evaluation-summary evaluation))
+                               (setf (getf entry :status) verdict
+                                     (getf entry :reason) reason)
+                               (unless (eq verdict :timed-out)
+                                 (setf (getf entry :after) (%evaluation-summary evaluation)))
                                (when (eq verdict :timed-out) (setq stopped :timeout))
                                (when (and (eq verdict :improves)
                                           (or (null best)
@@ -271,7 +273,7 @@ Prints each iteration on STREAM when given. Returns the report, a plist (see the
         (when (> warned 0)
           (%say stream "~d projection~:p of the original and the best plan wrote warnings (ARPLACE extrapolating, say); the report keeps them~%"
                 warned)))
-      (%say stream "best: mean ~,2f s (~,2f s before), success ~a% (~a% before); ~d projections in ~,2f s~%"
+      (%say stream "best: mean ~,2f s (~,2f s before), success ~a% (~a% before); ~d projection~:p in ~,2f s~%"
             (getf current :mean-duration) (getf original :mean-duration)
             (%percent (getf current :success-rate)) (%percent (getf original :success-rate))
             projections (getf report :seconds))
