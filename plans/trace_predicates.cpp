@@ -656,6 +656,28 @@ Answers occurs(PredicateCall& call, IndexPtr index) {
               });
 }
 
+// (object-truth ?object ?position ?time): where an object really was at a world event that
+// knows it: a projection's grasps record the grasped object's true position ("truth").
+Answers object_truth(PredicateCall& call, IndexPtr index) {
+  std::vector<size_t> events;
+  const bool named = call.bound(0) && call.arg(0).is(Type::Symbol);
+  for (size_t i : index->world) {
+    const TraceEvent& e = index->event(i);
+    const std::string* subject = field_as<std::string>(e, "subject");
+    if (!subject || subject->empty() || !field_as<std::vector<double>>(e, "truth")) continue;
+    if (named && symbol_name(call.arg(0)) != *subject) continue;
+    events.push_back(i);
+  }
+  return each(
+      std::move(index), std::move(events), [](PredicateCall& c, const TraceIndex& idx, size_t i) {
+        Ctx& cx = c.cx();
+        const TraceEvent& e = idx.event(i);
+        return c.unify(0, Value::object(cx.rt.intern(*field_as<std::string>(e, "subject")))) &&
+               c.unify(1, floats(cx, *field_as<std::vector<double>>(e, "truth"))) &&
+               c.unify(2, cx.rt.make_float(e.time));
+      });
+}
+
 // --- locations, beliefs, designators
 
 // Where a task ran: the last at-location event of the task or of its closest ancestor that
@@ -790,6 +812,7 @@ void install_trace_predicates(Runtime& rt, std::function<const Trace*()> current
 
   define("holds", 2, holds);
   define("occurs", 2, occurs);
+  define("object-truth", 3, object_truth);
 
   define("task-location", 2, per_task(task_location));
   define("task-location-designator", 2, per_task(task_location_designator));

@@ -182,6 +182,7 @@ ManipulationResult grasp_failed(SimWorld& w, double t0, Arm arm, const std::stri
   e.other = arm_name(arm);
   e.reason = why;
   e.pose = w.robot_pose();
+  if (const CupState* cup = w.cup(object)) e.position = cup->position;
   w.emit(e);
   ManipulationResult r;
   r.reason = why;
@@ -268,6 +269,7 @@ ManipulationResult reach_and_grasp(SimWorld& w, Arm arm, const std::string& obje
     retract_home(w, arm);
     return grasp_failed(w, t0, arm, object, Reason::MissedObject);
   }
+  const Vec3 stood = cup->position;  // the grasp event records where the cup really was
   cup->held_by = arm;
   cup->on.clear();
   w.scene().set_enabled(cup->scene_id, false);
@@ -278,6 +280,7 @@ ManipulationResult reach_and_grasp(SimWorld& w, Arm arm, const std::string& obje
   e.subject = object;
   e.other = arm_name(arm);
   e.pose = w.robot_pose();
+  e.position = stood;
   w.emit(e);
   return finish(w, t0, {});
 }

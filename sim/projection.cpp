@@ -85,7 +85,10 @@ Arm arm_of(Ctx& cx, Value action) {
   simple_error(cx, message);  // fail never returns
 }
 
+// A grasp's position is the object's truth, which only a projection knows; its trace says so
+// by the key, so a trace without it (an older one, a real robot's) has no truth to misread.
 void record_world_event(Ctx& cx, const SimEvent& e) {
+  const bool grasp = e.kind == EventKind::GraspSucceeded || e.kind == EventKind::GraspFailed;
   plans::PlanRuntime::of(cx.rt).record(
       cx, "world",
       {{"event", event_kind_name(e.kind)},
@@ -93,7 +96,8 @@ void record_world_event(Ctx& cx, const SimEvent& e) {
        {"other", e.other},
        {"reason", e.reason == Reason::None ? "" : reason_name(e.reason)},
        {"pose", std::vector<double>{e.pose.x, e.pose.y, e.pose.theta}},
-       {"position", std::vector<double>{e.position.x, e.position.y, e.position.z}},
+       {grasp ? "truth" : "position",
+        std::vector<double>{e.position.x, e.position.y, e.position.z}},
        {"covariance", std::vector<double>{e.covariance[0], e.covariance[1], e.covariance[2]}}});
 }
 

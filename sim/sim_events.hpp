@@ -15,8 +15,8 @@ enum class EventKind {
   NavigationFailed,  // reason says why
   Collision,         // subject (a robot part) touched `other`
   ObjectPerceived,   // subject seen at `position` with `covariance`
-  GraspSucceeded,    // subject picked up by arm `other`
-  GraspFailed,       // subject not picked up by arm `other`; reason says why
+  GraspSucceeded,    // subject picked up by arm `other`; `position` is where it really stood
+  GraspFailed,       // subject not picked up by arm `other`; reason says why; `position` as above
   ObjectLifted,
   ObjectPutDown,      // subject now stands at `position`
   ActionInterrupted,  // subject ("robot" or an arm) stopped part-way, acting on `other`; the
