@@ -1,7 +1,7 @@
 # Layer 6, transformational planning. Its Lisp half (flaws, rules, the loop, the shipped flaw
 # classes and rules) is compiled in as strings and loads on first need.
 set(PLANNER_LISP_FILES behavior_flaws flaw_classes transformation_rules planning_loop planning_report
-                       shipped_rules)
+                       shipped_rules recovery_rules)
 set(PLANNER_LISP_CPPS)
 foreach(name IN LISTS PLANNER_LISP_FILES)
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${name}_lisp_source.cpp)

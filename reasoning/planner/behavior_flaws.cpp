@@ -17,6 +17,7 @@ extern const char* const k_transformation_rules_lisp_source;
 extern const char* const k_planning_loop_lisp_source;
 extern const char* const k_planning_report_lisp_source;
 extern const char* const k_shipped_rules_lisp_source;
+extern const char* const k_recovery_rules_lisp_source;
 
 namespace {
 
@@ -95,6 +96,7 @@ void install_planner(Runtime& rt) {
     eval_library_source(cx, k_planning_report_lisp_source,
                         "reasoning/planner/planning_report.lisp");
     eval_library_source(cx, k_shipped_rules_lisp_source, "reasoning/planner/shipped_rules.lisp");
+    eval_library_source(cx, k_recovery_rules_lisp_source, "reasoning/planner/recovery_rules.lisp");
   });
 }
 
