@@ -422,5 +422,33 @@ TEST_F(TracePredicates, AnotherTraceUnderTheSamePointerIsIndexedAfresh) {
   EXPECT_EQ(values("?n", "(task-name 159 ?n)"), "((step))");
 }
 
+TEST_F(TracePredicates, ObjectTruthComesFromTheWorldEventsThatKnowIt) {
+  // The fixture's grasp events carry no truth, as a trace from before it or a real robot's.
+  EXPECT_EQ(all("(object-truth ?o ?p ?t)"), "nil");
+  TraceBuilder b;
+  b.at(1).world("object-perceived", "cup-1", "", "", {0, 0, 0}, {1.5, 2.5, 0.8});
+  b.at(2).event("world", {{"event", "grasp-failed"},
+                          {"subject", "cup-1"},
+                          {"other", "left"},
+                          {"reason", "missed-object"},
+                          {"pose", Floats{1, 2, 0.5}},
+                          {"truth", Floats{1.52, 2.48, 0.8}},
+                          {"covariance", Floats{0, 0, 0}}});
+  b.at(3).event("world", {{"event", "grasp-succeeded"},
+                          {"subject", "cup-2"},
+                          {"other", "right"},
+                          {"reason", ""},
+                          {"pose", Floats{1, 2, 0.5}},
+                          {"truth", Floats{2, 2.5, 0.8}},
+                          {"covariance", Floats{0, 0, 0}}});
+  trace = b.trace;
+  EXPECT_EQ(rows("(?o ?p ?t)", "(object-truth ?o ?p ?t)"),
+            "((cup-1 (1.52 2.48 0.8) 2.0) (cup-2 (2.0 2.5 0.8) 3.0))");
+  EXPECT_EQ(values("?t", "(object-truth cup-2 ?p ?t)"), "(3.0)");
+  EXPECT_EQ(values("?p", "(object-truth cup-3 ?p ?t)"), "nil");
+  EXPECT_FALSE(proves("(object-truth 42 ?p ?t)"));
+  EXPECT_TRUE(proves("(object-truth cup-1 (1.52 ?y 0.8) 2.0)"));
+}
+
 }  // namespace
 }  // namespace arplan::plans

@@ -89,6 +89,11 @@ TEST(Projection, TheTraceRecordsGoalsBeliefsLocationsAndWorldEvents) {
   EXPECT_EQ(count("(and (task-goal ?t (achieve (entity-picked-up ?o))) (task-location ?t ?p))"), 2);
   EXPECT_EQ(count("(task-location 1 ?p)"), 0);
   EXPECT_EQ(count("(designator-solution ?d :location ?desc ?pose)"), 2);
+  // Each grasp records where its cup really stood, the world file's place (kitchen: cup 1 at
+  // (-0.2, 0.1), cup 2 at (0.2, 0.1), on the 0.75 m table).
+  EXPECT_EQ(p.lisp.print(p.lisp.eval("(mapcar (lambda (b) (list (cdr (assoc '?o b)) (cdr (assoc "
+                                     "'?p b)))) (force-ll (prolog '(object-truth ?o ?p ?t))))")),
+            "((cup-1 (-0.2 0.1 0.75)) (cup-2 (0.2 0.1 0.75)))");
 }
 
 TEST(Projection, TracePredicatesAnswerTheSameOnTheLiveRunAndOnItsSavedFile) {
