@@ -45,6 +45,8 @@ constexpr const char* kQueries = R"lisp(
                (occurs (grasp-failed ?o ?a ?r) ?t)
                (occurs (object-lifted ?o) ?t)
                (occurs (object-put-down ?o ?p) ?t)
+               (object-truth ?o ?p ?t)
+               (object-truth cup-1 ?p 2.0)
                (and (task-location ?t ?p) (task-location-designator ?t ?d))
                (belief ?o ?p ?c)
                (belief-at ?o ?p ?c ?t)
