@@ -16,13 +16,14 @@ ARPLACE must be for regrasp-from-better-place to choose it.")
 ARM from STOOD, a base pose (x y theta), failed: (ARM POSE PROBABILITY), the best place of ARM's
 ARPLACE when it is *better-place-margin* more probable than STOOD, else the other arm's best
 place when that is; an error when neither is."
-  (let ((here (arplace-probability (arplace object :arm arm) (first stood) (second stood))))
-    (dolist (candidate (list arm (%other-arm arm))
-                       (error "no place of ~a's ARPLACE, with either arm, is ~a more probable than ~,2f, the failed grasp's from ~s"
-                              (%trace-form object) *better-place-margin* here stood))
-      (multiple-value-bind (pose probability) (arplace-best (arplace object :arm candidate))
+  (let* ((same (arplace object :arm arm))
+         (here (arplace-probability same (first stood) (second stood))))
+    (dolist (map (list same (arplace object :arm (%other-arm arm)))
+                 (error "no place of ~a's ARPLACE, with either arm, is ~a more probable than ~,2f, the failed grasp's from ~s"
+                        (%trace-form object) *better-place-margin* here stood))
+      (multiple-value-bind (pose probability) (arplace-best map)
         (when (> probability (+ here *better-place-margin*))
-          (return (list candidate pose probability)))))))
+          (return (list (arplace-arm map) pose probability)))))))
 
 ;; A grasp that failed (the detected flaw's task is the object-in-hand goal) is re-planned in
 ;; the outermost pick-up around it, the user's own: that pick-up is done from the best place of
