@@ -27,6 +27,7 @@ add_library(arplan_arplace STATIC
   pose_convolution.cpp
   probability_map.cpp
   shipped_models.cpp
+  statistics.cpp
   ${SHIPPED_MODELS_CPP}
 )
 set_target_properties(arplan_arplace PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -67,7 +68,6 @@ if(ARPLAN_BUILD_SIM)
     pla4man_experiment.cpp
     point_distribution_model.cpp
     sim_geometry.cpp
-    statistics.cpp
     ${SHIPPED_WORLD_CPP}
     svm_classifier.cpp
   )

@@ -9,6 +9,7 @@ add_executable(learning_tests
   merging_test.cpp
   online_api_example_test.cpp
   probability_map_test.cpp
+  t_test_test.cpp
 )
 target_link_libraries(learning_tests PRIVATE arplan_arplace GTest::gtest_main)
 target_include_directories(learning_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
