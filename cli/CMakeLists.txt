@@ -30,4 +30,29 @@ if(ARPLAN_BUILD_SIM)
   target_link_libraries(rpl PRIVATE arplan_world)
   target_sources(rpl PRIVATE ${PROJECT_SOURCE_DIR}/learning/sim_geometry.cpp)
   target_compile_definitions(rpl PRIVATE ARPLAN_HAVE_WORLD_FILES=1)
+  # `rpl experiment two-cups` (the planner's experiment, so here in layer 7 rather than in the
+  # learning module), with its default world and plan compiled in so it runs from any folder.
+  set(TWO_CUPS_WORLD_CPP ${CMAKE_CURRENT_BINARY_DIR}/two_cups_world_text.cpp)
+  set(TWO_CUPS_PLAN_CPP ${CMAKE_CURRENT_BINARY_DIR}/two_cups_plan_text.cpp)
+  add_custom_command(
+    OUTPUT ${TWO_CUPS_WORLD_CPP}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl
+            -DOUTPUT=${TWO_CUPS_WORLD_CPP} -DNAME=kTwoCupsWorld
+            -P ${PROJECT_SOURCE_DIR}/learning/embed_lisp.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl
+            ${PROJECT_SOURCE_DIR}/learning/embed_lisp.cmake
+    COMMENT "Embedding the two-cup experiment's world")
+  add_custom_command(
+    OUTPUT ${TWO_CUPS_PLAN_CPP}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/examples/pick-two-cups.rpl
+            -DOUTPUT=${TWO_CUPS_PLAN_CPP} -DNAME=kTwoCupsPlan
+            -P ${PROJECT_SOURCE_DIR}/learning/embed_lisp.cmake
+    DEPENDS ${PROJECT_SOURCE_DIR}/examples/pick-two-cups.rpl
+            ${PROJECT_SOURCE_DIR}/learning/embed_lisp.cmake
+    COMMENT "Embedding the two-cup experiment's plan")
+  target_sources(rpl PRIVATE two_cups_command.cpp two_cups_experiment.cpp
+                 ${PROJECT_SOURCE_DIR}/sim/progress_bar.cpp ${TWO_CUPS_WORLD_CPP}
+                 ${TWO_CUPS_PLAN_CPP})
+  find_package(Threads REQUIRED)
+  target_link_libraries(rpl PRIVATE Threads::Threads)
 endif()

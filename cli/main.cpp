@@ -12,6 +12,7 @@
 #include "cli/repl.hpp"
 #include "cli/rpl_lisp.hpp"
 #include "cli/sim_loader.hpp"
+#include "cli/two_cups_experiment.hpp"
 #include "embedding/interpreter.hpp"
 
 namespace {
@@ -26,7 +27,7 @@ constexpr const char* kUsage = R"(usage: rpl [options] [FILE.rpl]
        rpl arplace --cup X,Y[,SXX,SXY,SYY] [--cup ...] [options]
        rpl sim scenario|sweep|render ...
        rpl learn --world W --arm left|right --out FILE ...
-       rpl experiment joint-distance|pla4man-vs-fixed ...
+       rpl experiment joint-distance|pla4man-vs-fixed|two-cups ...
 
   FILE.rpl            load and run a file of Lisp forms
   -e EXPR             evaluate EXPR and print its value
@@ -81,8 +82,15 @@ int run_sim(int argc, char** argv) {
   return sim->run_command(std::vector<std::string>(argv + 2, argv + argc), std::cout, std::cerr);
 }
 
-// `rpl learn` and `rpl experiment`, both in the learning module.
+// `rpl learn` and `rpl experiment`, both in the learning module but for the two-cup
+// experiment, which needs the planner (cli/two_cups_experiment.hpp).
 int run_learning(int argc, char** argv, bool experiment) {
+#ifdef ARPLAN_HAVE_WORLD_FILES
+  if (experiment && argc > 2 && std::strcmp(argv[2], "two-cups") == 0) {
+    return arplan::cli::two_cups_command(std::vector<std::string>(argv + 2, argv + argc), std::cout,
+                                         std::cerr);
+  }
+#endif
   std::string error;
   const arplan::learning::LearnModule* learn = arplan::cli::load_learn_module(error);
   if (!learn) {

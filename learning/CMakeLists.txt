@@ -124,6 +124,7 @@ add_library(arplan_learning_pictures STATIC
   boundary_picture.cpp
   mode_picture.cpp
   picture_marks.cpp
+  two_cups_plot.cpp
 )
 set_target_properties(arplan_learning_pictures PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(arplan_learning_pictures PUBLIC arplan_arplace arplan_draw)

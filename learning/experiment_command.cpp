@@ -32,7 +32,9 @@ constexpr const char* kUsage =
     "                      [--threshold P] [--samples N] [--seed S] [--png FILE]\n"
     "       rpl experiment pla4man-vs-fixed [--world W] [--arm left|right] [--gsm FILE]\n"
     "                      [--episodes N] [--seed S] [--threads N] [--sigmas S1,S2,...]\n"
-    "                      [--png FILE]\n";
+    "                      [--png FILE]\n"
+    "       rpl experiment two-cups ... (the planner's experiment: rpl experiment two-cups "
+    "--help)\n";
 
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;

@@ -22,6 +22,17 @@ bool write_arplace_picture(const std::vector<MapPanel>& panels, const MapPicture
   }
 }
 
+bool write_two_cups_plot(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFigures& paper,
+                         int seeds, const std::string& path, std::string& error) {
+  try {
+    plot_two_cups(rows, paper, seeds, path);
+    return true;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+}
+
 }  // namespace
 
 }  // namespace arplan::learning
@@ -29,6 +40,7 @@ bool write_arplace_picture(const std::vector<MapPanel>& panels, const MapPicture
 extern "C" __attribute__((visibility("default"))) const arplan::learning::PicturesModule*
 arplan_pictures_module() {
   static const arplan::learning::PicturesModule module{arplan::learning::PicturesModule::kVersion,
-                                                       &arplan::learning::write_arplace_picture};
+                                                       &arplan::learning::write_arplace_picture,
+                                                       &arplan::learning::write_two_cups_plot};
   return &module;
 }

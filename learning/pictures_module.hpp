@@ -9,12 +9,13 @@
 #include <vector>
 
 #include "learning/arplace_picture.hpp"
+#include "learning/two_cups_plot.hpp"
 
 namespace arplan::learning {
 
 // What the module offers its loader; the loader checks `version` before using the rest.
 struct PicturesModule {
-  static constexpr int kVersion = 1;
+  static constexpr int kVersion = 2;
   int version;
   // One panel: its map as arplace_picture draws it, titled by the panel; several: side by side
   // as arplace_panels draws them. PNG or SVG by `path`'s extension, whole or not at all. False
@@ -22,6 +23,11 @@ struct PicturesModule {
   bool (*write_arplace_picture)(const std::vector<MapPanel>& panels,
                                 const MapPictureOptions& options, const std::string& path,
                                 std::string& error);
+  // The two-cup experiment's plot as plot_two_cups draws it; false with `error` saying why,
+  // and nothing written.
+  bool (*write_two_cups_plot)(const std::vector<TwoCupsPlotRow>& rows,
+                              const TwoCupsPaperFigures& paper, int seeds, const std::string& path,
+                              std::string& error);
 };
 
 }  // namespace arplan::learning

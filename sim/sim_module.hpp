@@ -10,12 +10,13 @@
 #include <vector>
 
 #include "runtime/runtime.hpp"
+#include "sim/world_spec.hpp"
 
 namespace arplan::sim {
 
 // What the module offers its loader; the loader checks `version` before using the rest.
 struct SimModule {
-  static constexpr int kVersion = 2;
+  static constexpr int kVersion = 3;
   int version;
   // `rpl sim ...` (see sim_command.hpp).
   int (*run_command)(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
@@ -23,6 +24,10 @@ struct SimModule {
   // when the file cannot be read.
   bool (*install_projection)(Runtime& rt, const std::string& world_file, uint64_t seed,
                              std::string& error);
+  // The same for a world made in memory (a host that moves its objects, as the two-cup
+  // experiment does); false with `error` listing its faults when it is not a usable world.
+  bool (*install_projection_in_world)(Runtime& rt, const WorldSpec& world, uint64_t seed,
+                                      std::string& error);
 };
 
 }  // namespace arplan::sim

@@ -1,0 +1,32 @@
+// The plot of the paper's two-cup experiment (`rpl experiment two-cups`): the default plan's and
+// the transformed plan's mean durations over the distance between the cups, with their spread,
+// the distances where the transformation applied, and the paper's figures for comparison. The
+// data is plain numbers, so the plot knows nothing of the planner that produced them.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace arplan::learning {
+
+struct TwoCupsPlotRow {
+  double distance = 0;                              // m, between the cups
+  double default_mean = 0, default_sd = 0;          // s, the default plan's durations
+  double transformed_mean = 0, transformed_sd = 0;  // s, the plan the planner left
+  bool applied = false;                             // whether a transformation was kept
+  double p_value = 1;                               // Welch's t-test, default against transformed
+};
+
+// What the paper reports: about `default_seconds` for the default plan at every distance, and
+// about `transformed_seconds` for the transformed one up to `cut_off` metres, no transformation
+// beyond.
+struct TwoCupsPaperFigures {
+  double default_seconds = 48, transformed_seconds = 32, cut_off = 0.45;
+};
+
+// Writes the plot, PNG or SVG by the extension, whole or not at all; draw::DrawError for no
+// rows, a non-finite number or an unwritable path.
+void plot_two_cups(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFigures& paper,
+                   int seeds, const std::string& path);
+
+}  // namespace arplan::learning
