@@ -234,8 +234,11 @@ std::string csv(const std::vector<TwoCupsRow>& rows, int seeds,
       << fixed(r.original.success_rate(), 3) << "," << fixed(r.transformed.mean(), 4) << ","
       << fixed(r.transformed.standard_deviation(), 4) << ","
       << fixed(r.transformed.success_rate(), 3) << "," << (r.applied ? "yes" : "no") << "," << rules
-      << "," << r.stopped << "," << fixed(r.test.t, 4) << "," << fixed(r.test.df, 3) << ","
-      << r.test.p_value << "," << fixed(paper.default_seconds, 0) << ","
+      << "," << r.stopped << "," << (r.flawed ? "yes" : "no") << ","
+      << (r.rejected.empty() ? "" : fixed(r.candidate.mean(), 4)) << ","
+      << (r.rejected.empty() ? "" : fixed(r.candidate.success_rate(), 3)) << ","
+      << fixed(r.test.t, 4) << "," << fixed(r.test.df, 3) << "," << r.test.p_value << ","
+      << fixed(paper.default_seconds, 0) << ","
       << fixed(p_applied ? paper.transformed_seconds : paper.default_seconds, 0) << ","
       << (p_applied ? "yes" : "no") << "," << joined(r.original.durations) << ","
       << joined(r.transformed.durations) << "\n";
@@ -295,7 +298,8 @@ int two_cups(const std::vector<std::string>& args, std::ostream& out, std::ostre
     for (const TwoCupsRow& r : rows) {
       points.push_back({r.distance, r.original.mean(), r.original.standard_deviation(),
                         r.transformed.mean(), r.transformed.standard_deviation(), r.applied,
-                        r.test.p_value});
+                        r.test.p_value, !r.rejected.empty(), r.candidate.mean(),
+                        r.candidate.success_rate()});
     }
     if (!pictures->write_two_cups_plot(points, paper, rq.seeds, *path, error)) {
       throw TwoCupsError(error);

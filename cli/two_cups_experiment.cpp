@@ -110,7 +110,7 @@ TwoCupsRow run_distance(const TwoCupsRequest& rq, const sim::SimModule& sim, dou
   for (int64_t i = 0; i < n; ++i) {
     row.rules.push_back(lisp.print(lisp.call("nth", {lisp.integer(i), rules}), false));
   }
-  row.stopped = lisp.print(get(report, ":stopped"), false);
+  row.stopped = lisp.print(lisp.call("symbol-name", {get(report, ":stopped")}), false);
   row.flawed = lisp.truthy(get(report, ":iterations"));
   if (!row.applied) {
     // The first candidate the planner projected (an entry with :after) and turned down.

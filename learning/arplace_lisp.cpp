@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <random>
 
 #include "learning/arplace_prolog.hpp"
@@ -96,31 +97,39 @@ ObjectBelief belief_from(Ctx& cx, Value position, Value covariance, const char* 
 }
 
 // GSM files by path, read again only when the file changes. Shared, so that a query still
-// answering (a Prolog predicate's lazy answers) keeps the model it started with.
+// answering (a Prolog predicate's lazy answers) keeps the model it started with; locked, so
+// that interpreters on several threads (rpl experiment two-cups) can share it.
 std::shared_ptr<const Gsm> gsm_file(Ctx& cx, const std::string& path, Arm arm, const char* who) {
   struct Cached {
     timespec modified{};
     std::shared_ptr<const Gsm> gsm;
   };
   static std::map<std::string, Cached> cache;
+  static std::mutex cache_lock;
   // Only the shipped models, compiled in, are open to sandboxed code.
   if (cx.rt.sandboxed) refuse_file_access(cx, who);
   struct stat st {};
   if (stat(path.c_str(), &st) != 0)
     simple_error(cx, std::string(who) + ": " + path + ": no such GSM file");
-  Cached& c = cache[path];
-  if (!c.gsm || c.modified.tv_sec != st.st_mtim.tv_sec ||
-      c.modified.tv_nsec != st.st_mtim.tv_nsec) {
-    c.gsm.reset();
-    auto gsm =
-        with_lisp_errors(cx, who, [&] { return std::make_shared<const Gsm>(read_gsm(path)); });
-    c.gsm = std::move(gsm);
-    c.modified = st.st_mtim;
+  std::shared_ptr<const Gsm> gsm;
+  {
+    const std::lock_guard<std::mutex> hold(cache_lock);
+    Cached& c = cache[path];
+    if (c.gsm && c.modified.tv_sec == st.st_mtim.tv_sec &&
+        c.modified.tv_nsec == st.st_mtim.tv_nsec) {
+      gsm = c.gsm;
+    }
   }
-  if (c.gsm->arm != arm)
-    simple_error(cx, std::string(who) + ": " + path + " is a GSM for the " + arm_name(c.gsm->arm) +
+  if (!gsm) {
+    // Read outside the lock: a bad file raises a Lisp error, which must not leave it held.
+    gsm = with_lisp_errors(cx, who, [&] { return std::make_shared<const Gsm>(read_gsm(path)); });
+    const std::lock_guard<std::mutex> hold(cache_lock);
+    cache[path] = {st.st_mtim, gsm};
+  }
+  if (gsm->arm != arm)
+    simple_error(cx, std::string(who) + ": " + path + " is a GSM for the " + arm_name(gsm->arm) +
                          " arm, given for the " + arm_name(arm) + " arm");
-  return c.gsm;
+  return gsm;
 }
 
 // (%arplace POSITION COVARIANCE ARM OPTIONS): the map for one object.

@@ -25,7 +25,7 @@ bool write_arplace_picture(const std::vector<MapPanel>& panels, const MapPicture
 bool write_two_cups_plot(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFigures& paper,
                          int seeds, const std::string& path, std::string& error) {
   try {
-    plot_two_cups(rows, paper, seeds, path);
+    two_cups_plot(rows, paper, seeds).save(path);
     return true;
   } catch (const std::exception& e) {
     error = e.what();

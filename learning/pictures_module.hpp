@@ -23,7 +23,7 @@ struct PicturesModule {
   bool (*write_arplace_picture)(const std::vector<MapPanel>& panels,
                                 const MapPictureOptions& options, const std::string& path,
                                 std::string& error);
-  // The two-cup experiment's plot as plot_two_cups draws it; false with `error` saying why,
+  // The two-cup experiment's plot as two_cups_plot draws it; false with `error` saying why,
   // and nothing written.
   bool (*write_two_cups_plot)(const std::vector<TwoCupsPlotRow>& rows,
                               const TwoCupsPaperFigures& paper, int seeds, const std::string& path,

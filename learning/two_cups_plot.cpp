@@ -1,9 +1,8 @@
 #include "learning/two_cups_plot.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-
-#include "draw/plot.hpp"
 
 namespace arplan::learning {
 
@@ -26,8 +25,8 @@ std::string p_label(double p) {
 
 }  // namespace
 
-void plot_two_cups(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFigures& paper,
-                   int seeds, const std::string& path) {
+draw::Plot two_cups_plot(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFigures& paper,
+                         int seeds) {
   if (rows.empty()) throw draw::DrawError("the two-cup plot needs at least one distance");
   double lo = rows.front().distance * 100, hi = lo, top = paper.default_seconds;
   for (const TwoCupsPlotRow& r : rows) {
@@ -60,14 +59,22 @@ void plot_two_cups(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFi
     (r.applied ? applied : left_alone).push_back({x, r.transformed_mean});
     error_bar(plot, x - 0.4, r.default_mean, r.default_sd, draw::colours::blue);
     error_bar(plot, x + 0.4, r.transformed_mean, r.transformed_sd, draw::colours::green);
+    if (r.rejected_candidate) {
+      plot.markers({{x, r.candidate_mean}}, draw::Marker::Plus, draw::colours::grey, 9);
+      plot.text({x + 0.8, r.candidate_mean - top * 0.01},
+                std::to_string(static_cast<int>(std::lround(100 * r.candidate_success))) + " % ok",
+                10, draw::colours::grey);
+    }
     if (r.applied) {
-      plot.text({x, r.transformed_mean - r.transformed_sd - top * 0.05}, p_label(r.p_value), 10,
+      plot.text({x, r.transformed_mean + r.transformed_sd + top * 0.03}, p_label(r.p_value), 10,
                 draw::colours::black, draw::Align::Centre);
     }
   }
-  plot.polyline(defaults, {draw::colours::blue, 2.0, false});
+  if (rows.size() > 1) {
+    plot.polyline(defaults, {draw::colours::blue, 2.0, false});
+    plot.polyline(transformed, {draw::colours::green, 2.0, false});
+  }
   plot.markers(defaults, draw::Marker::Dot, draw::colours::blue, 7);
-  plot.polyline(transformed, {draw::colours::green, 2.0, false});
   if (!applied.empty()) plot.markers(applied, draw::Marker::Square, draw::colours::green, 8);
   if (!left_alone.empty()) plot.markers(left_alone, draw::Marker::Cross, draw::colours::red, 9);
 
@@ -75,10 +82,11 @@ void plot_two_cups(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFi
                {"plan after planning (ours)", draw::colours::green, true},
                {"square: transformation applied", draw::colours::green, false},
                {"cross: plan left alone", draw::colours::red, false},
+               {"plus: a candidate turned down", draw::colours::grey, false},
                {"dashed: the paper's figures", draw::colours::grey, true}});
   plot.note(std::to_string(seeds) + " seeds per distance; bars: +/- 1 sd");
   plot.note("p: Welch's t-test, default against transformed");
-  plot.save(path);
+  return plot;
 }
 
 }  // namespace arplan::learning

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "draw/plot.hpp"
+
 namespace arplan::learning {
 
 struct TwoCupsPlotRow {
@@ -15,6 +17,9 @@ struct TwoCupsPlotRow {
   double transformed_mean = 0, transformed_sd = 0;  // s, the plan the planner left
   bool applied = false;                             // whether a transformation was kept
   double p_value = 1;                               // Welch's t-test, default against transformed
+  // A candidate the planner projected and turned down (slower, or succeeding less often).
+  bool rejected_candidate = false;
+  double candidate_mean = 0, candidate_success = 0;  // s, and a rate in [0, 1]
 };
 
 // What the paper reports: about `default_seconds` for the default plan at every distance, and
@@ -24,9 +29,9 @@ struct TwoCupsPaperFigures {
   double default_seconds = 48, transformed_seconds = 32, cut_off = 0.45;
 };
 
-// Writes the plot, PNG or SVG by the extension, whole or not at all; draw::DrawError for no
-// rows, a non-finite number or an unwritable path.
-void plot_two_cups(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFigures& paper,
-                   int seeds, const std::string& path);
+// The plot (save it with `save(path)`: PNG or SVG by the extension); draw::DrawError for no
+// rows or a non-finite number.
+draw::Plot two_cups_plot(const std::vector<TwoCupsPlotRow>& rows, const TwoCupsPaperFigures& paper,
+                         int seeds);
 
 }  // namespace arplan::learning

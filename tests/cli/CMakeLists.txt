@@ -49,6 +49,11 @@ if(ARPLAN_BUILD_SIM)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_command.sh $<TARGET_FILE:rpl>)
   set_tests_properties(cli.experiment_command PROPERTIES PASS_REGULAR_EXPRESSION
                        "all rpl experiment checks passed")
+  add_test(NAME cli.two_cups_experiment
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/two_cups_experiment.sh $<TARGET_FILE:rpl>
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.two_cups_experiment PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl two-cups checks passed")
   add_test(NAME cli.learn_command
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/learn_command.sh $<TARGET_FILE:rpl>
                    ${PROJECT_SOURCE_DIR}/examples/worlds/kitchen.rpl)

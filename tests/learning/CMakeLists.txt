@@ -39,6 +39,7 @@ add_executable(learning_picture_tests
   arplace_picture_test.cpp
   boundary_picture_test.cpp
   mode_picture_test.cpp
+  two_cups_plot_test.cpp
 )
 target_link_libraries(learning_picture_tests PRIVATE arplan_learning_pictures PkgConfig::CAIRO
   GTest::gtest_main)
