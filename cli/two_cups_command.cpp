@@ -112,7 +112,9 @@ std::string file_text(const std::string& path) {
 
 std::string fixed(double v, int decimals) {
   char t[48];
-  std::snprintf(t, sizeof t, "%.*f", decimals, v + 0.0);
+  std::snprintf(t, sizeof t, "%.*f", decimals, v);
+  // No "-0.0000" for a coordinate a rounding error below zero.
+  if (t[0] == '-' && std::string(t).find_first_not_of("-0.") == std::string::npos) return t + 1;
   return t;
 }
 

@@ -55,6 +55,15 @@ cmp -s "$out/a.csv" "$out/b.csv" || fail "one thread and two give different resu
   fail "cups at 40 cm: $(cat "$out/c.csv")"
 grep -q "world kitchen ($SOURCE/examples/worlds/kitchen.rpl)" "$out/c.txt" || fail "world not named"
 
+# On a table turned by 90 degrees the cups move along its own long axis (world y here).
+sed -e 's/(table table-1 :pose (0.0 0.4 0.0)/(table table-1 :pose (0.0 0.4 1.5707963267948966)/' \
+  -e '/cup-positions/,/0.45 0.30))/d' "$SOURCE/examples/worlds/kitchen.rpl" >"$out/turned.rpl"
+grep -q "1.5707963267948966" "$out/turned.rpl" || fail "the turned kitchen is not turned"
+"$RPL" experiment two-cups --distances 20 --seeds 2 --world "$out/turned.rpl" --out "$out/d.csv" \
+  >/dev/null 2>"$out/err" || fail "two-cups on a turned table exited $?: $(cat "$out/err")"
+[ "$(cut -d, -f3-6 "$out/d.csv" | tail -1)" = "0.0000,0.0000,0.0000,0.2000" ] ||
+  fail "cups on the turned table: $(cat "$out/d.csv")"
+
 expect() {  # STATUS TEXT ARGS...: exits STATUS and says TEXT on stderr
   local status=$1 text=$2
   shift 2
