@@ -1,5 +1,6 @@
 // `rpl experiment two-cups`: its arguments, the table beside the paper's figures, the CSV, and
 // the plot, which the pictures module draws so that rpl links no Cairo.
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -198,13 +199,16 @@ void print_table(const std::vector<TwoCupsRow>& rows, const TwoCupsRequest& rq,
   out << " (the paper: ~" << fixed(paper.default_seconds, 0) << " s to ~"
       << fixed(paper.transformed_seconds, 0) << " s up to ~" << cm(paper.cut_off)
       << ", no transformation beyond)\n";
+  std::vector<std::string> rules;  // over all distances, in the order first applied
   for (const TwoCupsRow& r : rows) {
-    if (r.applied && r.rules.size()) {
-      out << "  rules applied:";
-      for (const std::string& rule : r.rules) out << " " << rule;
-      out << "\n";
-      break;
+    for (const std::string& rule : r.rules) {
+      if (std::find(rules.begin(), rules.end(), rule) == rules.end()) rules.push_back(rule);
     }
+  }
+  if (!rules.empty()) {
+    out << "  rules applied:";
+    for (const std::string& rule : rules) out << " " << rule;
+    out << "\n";
   }
   if (warnings) {
     out << "  (" << warnings << " warning lines of the projections not shown, e.g. ARPLACEs "
