@@ -2,6 +2,7 @@
 // planner's report read back into plain numbers.
 #include "cli/two_cups_experiment.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <exception>
