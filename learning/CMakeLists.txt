@@ -27,6 +27,7 @@ add_library(arplan_arplace STATIC
   pose_convolution.cpp
   probability_map.cpp
   shipped_models.cpp
+  statistics.cpp
   ${SHIPPED_MODELS_CPP}
 )
 set_target_properties(arplan_arplace PROPERTIES POSITION_INDEPENDENT_CODE ON)
@@ -67,7 +68,6 @@ if(ARPLAN_BUILD_SIM)
     pla4man_experiment.cpp
     point_distribution_model.cpp
     sim_geometry.cpp
-    statistics.cpp
     ${SHIPPED_WORLD_CPP}
     svm_classifier.cpp
   )
@@ -124,6 +124,7 @@ add_library(arplan_learning_pictures STATIC
   boundary_picture.cpp
   mode_picture.cpp
   picture_marks.cpp
+  two_cups_plot.cpp
 )
 set_target_properties(arplan_learning_pictures PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(arplan_learning_pictures PUBLIC arplan_arplace arplan_draw)
