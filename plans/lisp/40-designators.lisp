@@ -368,7 +368,9 @@ the base heading. The defaults suit the kitchen world, whose robot faces +y at t
 (defun %pose-location-resolver (d)
   (let ((pose (desig-prop-value d 'pose)))
     (when pose
-      (unless (and (consp pose) (= (length pose) 3) (every #'realp pose))
+      ;; Checked pair by pair, so that a dotted list is a designator error, not length's.
+      (unless (and (consp pose) (consp (cdr pose)) (consp (cddr pose)) (null (cdddr pose))
+                   (every #'realp pose))
         (error 'designator-error :designator d
                :reason (format nil "the pose ~s is not (x y theta)" pose)))
       (list pose))))
