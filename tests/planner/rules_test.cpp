@@ -5,6 +5,7 @@
 // seeing through quotes, and (a location (pose P)).
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -275,6 +276,21 @@ TEST_F(TransformationRules, ALocationGivenAsAPoseIsThatPose) {
     const std::string message = eval(code);
     EXPECT_NE(message.find("is not (x y theta)"), std::string::npos) << pose << ": " << message;
   }
+}
+
+// A report's strings may hold any character an error message does, and its lists may be
+// empty; the JSON stays JSON and its lists stay arrays.
+TEST_F(TransformationRules, TheReportsJsonEscapesControlCharactersAndKeepsEmptyListsArrays) {
+  const std::string text = lisp.to_string(lisp.eval(
+      "(planning-report-json (list :plan 'greet :stopped :max-iterations :replacements nil"
+      "  :iterations nil :original (list :durations nil :statuses nil)"
+      "  :reason (format nil \"a~cb~cc\\\"d\" (code-char 9) (code-char 13))))"));
+  const nlohmann::json report = nlohmann::json::parse(text);
+  EXPECT_EQ(report["reason"], "a\tb\rc\"d");
+  EXPECT_EQ(report["replacements"], nlohmann::json::array());
+  EXPECT_EQ(report["iterations"], nlohmann::json::array());
+  EXPECT_EQ(report["original"]["durations"], nlohmann::json::array());
+  EXPECT_EQ(report["stopped"], "max-iterations");
 }
 
 TEST_F(TransformationRules, PlanningWithoutAWorldOrOnSomethingElseIsAClearError) {
