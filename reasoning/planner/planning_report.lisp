@@ -26,6 +26,10 @@ changed nothing. Appended to the plan's file, `rpl run` projects what the planne
 ;;; forms, bindings) is written as its printed text.
 (defparameter %*report-code-keys* '(:path :code :matching :bindings))
 
+;;; Keys whose values are lists, written as arrays when empty (nil elsewhere is null).
+(defparameter %*report-list-keys*
+  '(:replacements :iterations :flaws :candidates :durations :statuses :tasks :classes :runs))
+
 (defun %json-string (text stream)
   (write-char #\" stream)
   (dotimes (i (length text))
@@ -34,7 +38,9 @@ changed nothing. Appended to the plan's file, `rpl run` projects what the planne
         (#\" (write-string "\\\"" stream))
         (#\\ (write-string "\\\\" stream))
         (#\Newline (write-string "\\n" stream))
-        (t (write-char c stream)))))
+        (t (if (< (char-code c) 32)
+               (format stream "\\u~4,'0x" (char-code c))
+               (write-char c stream))))))
   (write-char #\" stream))
 
 (defun %plist-p (x)
@@ -54,9 +60,11 @@ changed nothing. Appended to the plan's file, `rpl run` projects what the planne
            (unless first (write-char #\, stream))
            (%json-string (string-downcase (symbol-name (car p))) stream)
            (write-char #\: stream)
-           (if (member (car p) %*report-code-keys*)
-               (%json-string (prin1-to-string (cadr p)) stream)
-               (%write-json (cadr p) stream)))
+           (cond ((member (car p) %*report-code-keys*)
+                  (%json-string (prin1-to-string (cadr p)) stream))
+                 ((and (null (cadr p)) (member (car p) %*report-list-keys*))
+                  (write-string "[]" stream))
+                 (t (%write-json (cadr p) stream))))
          (write-char #\} stream))
         ((consp x)
          (write-char #\[ stream)
