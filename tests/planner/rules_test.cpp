@@ -161,6 +161,29 @@ TEST_F(TransformationRules, AnAppliedRuleGivesReplacementsThatRunWithTheNodesDes
   EXPECT_EQ(eval("(rest (first *log*))"), "((:warmly 2))");
 }
 
+// Where the output's code is data (quoted, or in a backquote outside a comma), a computed
+// ?variable stands for its value itself; where it is evaluated, for a literal of it.
+TEST_F(TransformationRules, ComputedValuesInQuotedCodeAreTheValuesThemselves) {
+  eval(
+      "(def-transformation-rule quoted :fixes plain-greeting"
+      "  :input ((?task (achieve (greeted ?person))))"
+      "  :transformation ((?how 'politely) (?pair (list 1 'two)))"
+      "  :output ((?task (achieve `(greeted ,?person (?how ?pair ,?how ,?pair))))))"
+      "(def-transformation-rule plain-quote :fixes plain-greeting"
+      "  :input ((?task (achieve (greeted ?person))))"
+      "  :transformation ((?how 'politely))"
+      "  :output ((?task (achieve '(greeted somebody ?how)))))");
+  find_the_flaw();
+  eval("(defparameter *quoted* (apply-transformation-rule 'quoted *flaw*))");
+  EXPECT_EQ(eval("(getf (first (getf *quoted* :replacements)) :code)"),
+            "(achieve `(greeted ,?person (politely (1 two) ,'politely ,'(1 two))))");
+  EXPECT_EQ(eval("(getf (first (getf (apply-transformation-rule 'plain-quote *flaw*)"
+                 " :replacements)) :code)"),
+            "(achieve '(greeted somebody politely))");
+  eval("(setq *log* nil) (install-replacements (getf *quoted* :replacements)) (greet)");
+  EXPECT_EQ(eval("(rest (first *log*))"), "((politely (1 two) politely (1 two)))");
+}
+
 TEST_F(TransformationRules, ARuleWhoseSchemaMatchesNothingIsNotApplicable) {
   eval(
       "(def-transformation-rule wave :fixes plain-greeting"
