@@ -141,19 +141,32 @@ other ?variables become the values the flaw and the transformation gave them."
       value
       (list 'quote value)))
 
-;; CODE with every ?variable of CONSTANTS replaced by its value, as a literal; inside a
-;; backquote, ,?var of a self-evaluating value is the value itself.
-(defun %instantiate-output (code constants)
-  (cond ((and (consp code) (eq (car code) 'unquote) (consp (cdr code))
-              (%prolog-variable-p (cadr code)) (assoc (cadr code) constants)
-              (let ((literal (%code-literal (cdr (assoc (cadr code) constants)))))
-                (not (and (consp literal) (eq (car literal) 'quote)))))
-         (cdr (assoc (cadr code) constants)))
-        ((%prolog-variable-p code)
-         (let ((b (assoc code constants))) (if b (%code-literal (cdr b)) code)))
-        ((consp code) (cons (%instantiate-output (car code) constants)
-                            (%instantiate-output (cdr code) constants)))
-        (t code)))
+;; CODE with every ?variable of CONSTANTS replaced by its value: where the code is evaluated,
+;; a literal of it; where it is data (DEPTH backquotes deep, or QUOTED), the value itself. So
+;; ,?var of a self-evaluating value is the value, and ?var in '(...) or outside `(...)'s commas
+;; is the value, not (quote value).
+(defun %instantiate-output (code constants &optional (depth 0) quoted)
+  (let ((data (or quoted (> depth 0))))
+    (cond ((and (consp code) (member (car code) '(unquote unquote-splicing)) (consp (cdr code))
+                (null (cddr code)) (> depth 0))
+           (let ((inner (%instantiate-output (cadr code) constants (- depth 1) nil)))
+             (if (and (eq (car code) 'unquote) (= depth 1) (%prolog-variable-p (cadr code))
+                      (assoc (cadr code) constants)
+                      (not (and (consp inner) (eq (car inner) 'quote))))
+                 inner
+                 (list (car code) inner))))
+          ((and (consp code) (eq (car code) 'quasiquote) (consp (cdr code)) (null (cddr code)))
+           (list 'quasiquote (%instantiate-output (cadr code) constants (+ depth 1) quoted)))
+          ((and (consp code) (eq (car code) 'quote) (consp (cdr code)) (null (cddr code)) (not data))
+           (list 'quote (%instantiate-output (cadr code) constants depth t)))
+          ((%prolog-variable-p code)
+           (let ((b (assoc code constants)))
+             (cond ((null b) code)
+                   (data (cdr b))
+                   (t (%code-literal (cdr b))))))
+          ((consp code) (cons (%instantiate-output (car code) constants depth quoted)
+                              (%instantiate-output (cdr code) constants depth quoted)))
+          (t code))))
 
 (defun %variables-in (form)
   (cond ((%prolog-variable-p form) (list form))

@@ -168,7 +168,7 @@ TEST_F(TransformationRules, ComputedValuesInQuotedCodeAreTheValuesThemselves) {
       "(def-transformation-rule quoted :fixes plain-greeting"
       "  :input ((?task (achieve (greeted ?person))))"
       "  :transformation ((?how 'politely) (?pair (list 1 'two)))"
-      "  :output ((?task (achieve `(greeted ,?person (?how ?pair ,?how ,?pair))))))"
+      "  :output ((?task (achieve `(greeted ,?person (?how ?pair ,?how ,?pair ,@?pair))))))"
       "(def-transformation-rule plain-quote :fixes plain-greeting"
       "  :input ((?task (achieve (greeted ?person))))"
       "  :transformation ((?how 'politely))"
@@ -176,12 +176,12 @@ TEST_F(TransformationRules, ComputedValuesInQuotedCodeAreTheValuesThemselves) {
   find_the_flaw();
   eval("(defparameter *quoted* (apply-transformation-rule 'quoted *flaw*))");
   EXPECT_EQ(eval("(getf (first (getf *quoted* :replacements)) :code)"),
-            "(achieve `(greeted ,?person (politely (1 two) ,'politely ,'(1 two))))");
+            "(achieve `(greeted ,?person (politely (1 two) ,'politely ,'(1 two) ,@'(1 two))))");
   EXPECT_EQ(eval("(getf (first (getf (apply-transformation-rule 'plain-quote *flaw*)"
                  " :replacements)) :code)"),
             "(achieve '(greeted somebody politely))");
   eval("(setq *log* nil) (install-replacements (getf *quoted* :replacements)) (greet)");
-  EXPECT_EQ(eval("(rest (first *log*))"), "((politely (1 two) politely (1 two)))");
+  EXPECT_EQ(eval("(rest (first *log*))"), "((politely (1 two) politely (1 two) 1 two))");
 }
 
 TEST_F(TransformationRules, ARuleWhoseSchemaMatchesNothingIsNotApplicable) {
