@@ -142,6 +142,17 @@ int main() {
       "(%.1f-%.1f), %.1f ms more than the projections alone\n",
       median(searching) * 1e3, min_of(searching) * 1e3, max_of(searching) * 1e3,
       (median(searching) - median(alone)) * 1e3);
+  // One flaw search on one run's trace, and the ARPLACE query Listing 1 makes per answer.
+  lisp.eval("(clear-code-replacements) (projection-seed 1) (pick-two-cups)");
+  const char* search = "(find-flaws :live)";
+  const char* joint_place = "(force-ll (prolog '(optimized-action-location cup-1 cup-2 ?l)))";
+  lisp.eval(search);
+  const double search_s = arplan::bench::cpu_per_call(100, [&] { lisp.eval(search); });
+  const double joint_s = arplan::bench::cpu_per_call(100, [&] { lisp.eval(joint_place); });
+  std::printf(
+      "  one find-flaws on a run's trace %.2f ms; Listing 1's optimized-action-location, "
+      "which it calls once per answer (2), %.2f ms\n",
+      search_s * 1e3, joint_s * 1e3);
   std::printf("  process CPU / this thread's CPU while planning: %.3f (one core)\n",
               max_of(process_share));
   return EXIT_SUCCESS;
