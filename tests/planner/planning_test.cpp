@@ -191,6 +191,43 @@ TEST_F(TwoCups, CandidatesThatFailMoreOftenOrAreSlowerAreRejected) {
   EXPECT_EQ(eval("(%code-replacements)"), "nil");
 }
 
+// A rule for a parent class fixes its subclasses' flaws; its candidate is tried beside the
+// shipped rule's, and the faster one is kept.
+TEST_F(TwoCups, ARuleForAParentClassIsTriedOnListing1sFlaw) {
+  eval(
+      "(def-transformation-rule merge-late :fixes performance-flaw"
+      "  :input ((?task-1 (achieve (entity-picked-up ?cup-1)))"
+      "          (?task-2 (achieve (entity-picked-up ?cup-2))))"
+      "  :transformation ((?place (getf ?optimized-location :pose)))"
+      "  :output ((?task-1 (progn (wait-duration 1)"
+      "                      (achieve `(entity-picked-up ,?cup-1 :left ,(a location (pose "
+      "?place))))))"
+      "           (?task-2 (achieve `(entity-picked-up ,?cup-2 :right ,(a location (pose "
+      "?place)))))))");
+  plan(":seeds 3");
+  EXPECT_EQ(eval("(mapcar (lambda (c) (list (getf c :rule) (getf c :status))) (getf (first "
+                 "(getf *r* :iterations)) :candidates))"),
+            "((merge-pick-up-locations :accepted) (merge-late :improves))");
+  EXPECT_NEAR(number("(- (getf (getf (second (getf (first (getf *r* :iterations)) :candidates)) "
+                     ":after) :mean-duration) (getf (getf *r* :best) :mean-duration))"),
+              1.0, 1e-6);
+  EXPECT_EQ(eval("(remove-duplicates (mapcar (lambda (r) (getf r :rule)) (getf *r* "
+                 ":replacements)))"),
+            "(merge-pick-up-locations)");
+}
+
+// A plan that cannot run under the first seed is an error, and the code tree is left as it was.
+TEST_F(TwoCups, APlanThatCannotRunIsAnError) {
+  eval("(def-top-level-plan broken () (no-such-step)) (replace-task-code '((top-level other)) 1)");
+  const std::string message = p.error_of("(plan-transformationally 'broken)");
+  EXPECT_NE(message.find("plan-transformationally: broken cannot run (seed 1): "),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("no-such-step"), std::string::npos) << message;
+  EXPECT_EQ(eval("(mapcar #'car (%code-replacements))"), "(\"((top-level other))\")");
+  EXPECT_EQ(eval("(projection-seed)"), "1");
+}
+
 TEST_F(TwoCups, TheTimeoutEndsPlanning) {
   plan(":timeout 0.001");
   EXPECT_EQ(eval("(getf *r* :stopped)"), ":timeout");
