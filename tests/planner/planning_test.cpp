@@ -250,6 +250,11 @@ TEST_F(TwoCups, BadArgumentsAreClearErrors) {
       {"(plan-transformationally 'pick-two-cups :rules '(no-such-rule))",
        "plan-transformationally: no-such-rule is not a transformation rule (the rules: "
        "merge-pick-up-locations)"},
+      {"(plan-transformationally 'pick-two-cups :rules 'merge-pick-up-locations)",
+       "plan-transformationally: :rules must be a list of transformation rules, not "
+       "merge-pick-up-locations"},
+      {"(plan-transformationally 'pick-two-cups :stream 5)",
+       "plan-transformationally: :stream must be nil, t or a stream, not 5"},
       {"(plan-transformationally 'pick-one-cup)",
        "plan-transformationally: pick-one-cup is not a top-level plan (the plans: "
        "pick-two-cups)"},
