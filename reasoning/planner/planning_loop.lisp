@@ -162,7 +162,12 @@ Prints each iteration on STREAM when given. Returns the report, a plist (see the
   (unless (and (integerp max-iterations) (>= max-iterations 0))
     (error "plan-transformationally: :max-iterations must be a whole number, not ~s"
            max-iterations))
+  (unless (and (listp rules) (not (%improper-list-p rules)))
+    (error "plan-transformationally: :rules must be a list of transformation rules, not ~s"
+           rules))
   (dolist (r rules) (%known-rule r 'plan-transformationally))
+  (unless (or (null stream) (eq stream t) (streamp stream))
+    (error "plan-transformationally: :stream must be nil, t or a stream, not ~s" stream))
   (let* ((rules (or rules (transformation-rules)))
          (started (%planner-seconds))
          (deadline (+ started timeout))
