@@ -84,6 +84,9 @@ TEST_F(TransformationRules, ABadDefinitionNamesItsPlaceSaysWhatWasExpectedAndDef
       {"(def-transformation-rule bad :fixes plain-greeting :input ((?t (achieve ?x)))"
        " :output ((?u (achieve ?x))))",
        "def-transformation-rule bad: :output names ?u, which is not a task of :input (?t)"},
+      {"(def-transformation-rule bad :fixes plain-greeting :input ((?t (achieve ?x)))"
+       " :output ((?t (achieve ?x)) (?t (achieve (greeted ?x)))))",
+       "def-transformation-rule bad: :output gives ?t new code twice"},
       {"(def-transformation-rule bad :fixes plain-greeting :where (and (task ?t) 42) " + fine + ")",
        "def-transformation-rule bad: a malformed :where query: 42 is not a goal (PREDICATE "
        "ARGUMENT...)"},
