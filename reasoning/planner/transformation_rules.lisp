@@ -91,6 +91,9 @@
         (when transformation
           (%check-pairs name :transformation transformation "(?VARIABLE FORM)")))
       (%check-pairs name :output output "(?TASK CODE): a task of :input and its new code")
+      (do ((rest output (cdr rest))) ((null rest))
+        (when (assoc (caar rest) (cdr rest))
+          (%rule-definition-error name ":output gives ~a new code twice" (caar rest))))
       (dolist (pair output)
         (unless (assoc (car pair) input)
           (%rule-definition-error name ":output names ~a, which is not a task of :input (~{~a~^ ~})"
