@@ -224,6 +224,13 @@ TEST_F(TransformationRules, ATransformationThatSignalsAnErrorFails) {
   EXPECT_EQ(eval("(apply-transformation-rule 'broken *flaw*)"),
             "(:status :failed :reason \"user.rpl:2:1: its transformation failed: no way to greet "
             "alice\")");
+  eval(
+      "(def-transformation-rule misspelt :fixes plain-greeting :where (task-paht ?task ?p)"
+      "  :input ((?task (achieve (greeted ?person)))) :output ((?task nil)))",
+      "other.rpl");
+  EXPECT_EQ(eval("(apply-transformation-rule 'misspelt *flaw*)"),
+            "(:status :failed :reason \"other.rpl:1:1: its :where query failed: Prolog: undefined "
+            "predicate task-paht/2\")");
 }
 
 TEST_F(TransformationRules, AnOutputThatWouldCarryADesignatorFails) {
