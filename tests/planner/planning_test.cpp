@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -110,7 +111,7 @@ TEST_F(TwoCups, MergePickUpLocationsFixesListing1sFlaw) {
 
 TEST_F(TwoCups, PlanningMergesThePickUpsAndStopsWhenNothingImproves) {
   eval("(defparameter *out* (make-string-output-stream))");
-  plan(":seeds 10 :stream *out*");
+  plan(":seeds 10 :rules '(merge-pick-up-locations) :stream *out*");
   const double before = number("(getf (getf *r* :original) :mean-duration)");
   const double after = number("(getf (getf *r* :best) :mean-duration)");
   EXPECT_GT(before, 48);
@@ -204,7 +205,7 @@ TEST_F(TwoCups, ARuleForAParentClassIsTriedOnListing1sFlaw) {
       "?place))))))"
       "           (?task-2 (achieve `(entity-picked-up ,?cup-2 :right ,(a location (pose "
       "?place)))))))");
-  plan(":seeds 3");
+  plan(":seeds 3 :rules '(merge-pick-up-locations merge-late)");
   EXPECT_EQ(eval("(mapcar (lambda (c) (list (getf c :rule) (getf c :status))) (getf (first "
                  "(getf *r* :iterations)) :candidates))"),
             "((merge-pick-up-locations :accepted) (merge-late :improves))");
@@ -249,7 +250,7 @@ TEST_F(TwoCups, BadArgumentsAreClearErrors) {
        "plan-transformationally: :max-iterations must be a whole number, not -1"},
       {"(plan-transformationally 'pick-two-cups :rules '(no-such-rule))",
        "plan-transformationally: no-such-rule is not a transformation rule (the rules: "
-       "merge-pick-up-locations)"},
+       "merge-pick-up-locations"},
       {"(plan-transformationally 'pick-two-cups :rules 'merge-pick-up-locations)",
        "plan-transformationally: :rules must be a list of transformation rules, not "
        "merge-pick-up-locations"},
@@ -269,7 +270,7 @@ TEST_F(TwoCups, BadArgumentsAreClearErrors) {
 // The text the planner hands back, appended to the plan's file and loaded in another
 // interpreter, projects every seed to the very durations the report gave.
 TEST_F(TwoCups, TheTransformedPlanTextProjectsAsThePlannerDid) {
-  plan();
+  plan(":rules '(merge-pick-up-locations)");
   const std::string text = p.lisp.to_string(p.lisp.eval("(transformed-plan-text *r*)"));
   ASSERT_NE(text.find("(replace-task-code"), std::string::npos) << text;
   const std::filesystem::path file = std::filesystem::temp_directory_path() /
@@ -293,7 +294,7 @@ TEST_F(TwoCups, TheTransformedPlanTextProjectsAsThePlannerDid) {
 }
 
 TEST_F(TwoCups, TheReportIsJson) {
-  plan();
+  plan(":rules '(merge-pick-up-locations)");
   const std::string text = p.lisp.to_string(p.lisp.eval("(planning-report-json *r*)"));
   const nlohmann::json report = nlohmann::json::parse(text);
   for (const char* key : {"plan", "seeds", "stopped", "original", "best", "replacements",
@@ -326,10 +327,12 @@ TEST_F(TwoCups, TheReportIsJson) {
   const nlohmann::json& first = report["iterations"][0];
   EXPECT_EQ(first["iteration"], 1);
   EXPECT_EQ(first["applied"], "merge-pick-up-locations");
-  ASSERT_EQ(first["flaws"].size(), 1u);
-  EXPECT_EQ(first["flaws"][0]["class"], "unoptimized-locations");
-  EXPECT_EQ(first["flaws"][0]["tasks"], nlohmann::json::array({4, 10}));
-  EXPECT_TRUE(first["flaws"][0]["bindings"].is_string());
+  const auto listing_1 = std::find_if(first["flaws"].begin(), first["flaws"].end(), [](auto& f) {
+    return f["class"] == "unoptimized-locations";
+  });
+  ASSERT_NE(listing_1, first["flaws"].end());
+  EXPECT_EQ((*listing_1)["tasks"], nlohmann::json::array({4, 10}));
+  EXPECT_TRUE((*listing_1)["bindings"].is_string());
   ASSERT_EQ(first["candidates"].size(), 1u);
   EXPECT_EQ(first["candidates"][0]["status"], "accepted");
   EXPECT_EQ(first["candidates"][0]["after"]["durations"], report["best"]["durations"]);

@@ -73,8 +73,7 @@ TEST_F(TransformationRules, ABadDefinitionNamesItsPlaceSaysWhatWasExpectedAndDef
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"(def-transformation-rule bad :fixes no-such-flaw " + fine + ")",
        "def-transformation-rule bad: no-such-flaw is not a behaviour flaw class (the classes: "
-       "behavior-flaw detected-flaw undetected-flaw performance-flaw collision-flaw "
-       "misperception-flaw unoptimized-locations plain-greeting)"},
+       "behavior-flaw detected-flaw"},
       {"(def-transformation-rule bad :fixes plain-greeting :output ((?t 1)))",
        "def-transformation-rule bad: expected :input"},
       {"(def-transformation-rule bad :fixes plain-greeting :input ((?t (achieve ?x))))",
@@ -125,7 +124,7 @@ TEST_F(TransformationRules, ABadDefinitionNamesItsPlaceSaysWhatWasExpectedAndDef
     EXPECT_NE(message.find("user.rpl:3:3"), std::string::npos) << definition << "\n" << message;
     EXPECT_NE(message.find(expected), std::string::npos) << definition << "\n" << message;
   }
-  EXPECT_EQ(eval("(transformation-rules)"), "(merge-pick-up-locations)");
+  EXPECT_EQ(eval("(member 'bad (transformation-rules))"), "nil");
 }
 
 TEST_F(TransformationRules, ABadRedefinitionKeepsTheRuleAsItWas) {
@@ -137,7 +136,8 @@ TEST_F(TransformationRules, ABadRedefinitionKeepsTheRuleAsItWas) {
   EXPECT_NE(error_of("(def-transformation-rule warm :fixes collision-flaw :input ((?task x)))"),
             "no error");
   EXPECT_EQ(eval("(transformation-rule-fixes 'warm)"), "plain-greeting");
-  EXPECT_EQ(eval("(transformation-rules)"), "(merge-pick-up-locations warm)");
+  EXPECT_EQ(eval("(list (count 'warm (transformation-rules)) (last (transformation-rules)))"),
+            "(1 (warm))");
 }
 
 TEST_F(TransformationRules, AnAppliedRuleGivesReplacementsThatRunWithTheNodesDesignators) {
