@@ -28,7 +28,8 @@ changed nothing. Appended to the plan's file, `rpl run` projects what the planne
 
 ;;; Keys whose values are lists, written as arrays when empty (nil elsewhere is null).
 (defparameter %*report-list-keys*
-  '(:replacements :iterations :flaws :candidates :durations :statuses :tasks :classes :runs))
+  '(:replacements :iterations :flaws :candidates :durations :statuses :messages :warnings :tasks
+    :classes :runs))
 
 (defun %json-string (text stream)
   (write-char #\" stream)
