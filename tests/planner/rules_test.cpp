@@ -213,6 +213,28 @@ TEST_F(TransformationRules, ARuleWhoseSchemaMatchesNothingIsNotApplicable) {
             std::string::npos);
 }
 
+// A node runs one replacement: a rule whose schema matches the code an earlier rule gave a node
+// would replace that code and, matched against the node's own code in later runs, silently run
+// the node's original goal again (or fail). It is not applicable.
+TEST_F(TransformationRules, ARuleDoesNotRewriteAnEarlierRulesReplacement) {
+  eval(
+      "(def-transformation-rule warm :fixes plain-greeting"
+      "  :input ((?task (achieve (greeted ?person))))"
+      "  :output ((?task (achieve `(greeted ,?person :warmly)))))"
+      "(def-transformation-rule wrap :fixes plain-greeting"
+      "  :input ((?task (achieve ?goal)))"
+      "  :output ((?task (progn (push :wrapped *log*) (achieve ?goal)))))");
+  find_the_flaw();
+  eval("(install-replacements (getf (apply-transformation-rule 'warm *flaw*) :replacements))");
+  find_the_flaw();
+  EXPECT_EQ(eval("(apply-transformation-rule 'wrap *flaw*)"),
+            "(:status :not-applicable :reason \"task 2 runs a replacement already, which this "
+            "rule's would discard: a rule rewrites a node's own code, not an earlier rule's\")");
+  EXPECT_EQ(eval("(apply-transformation-rule 'warm *flaw*)"),
+            "(:status :not-applicable :reason \"task 2 runs a replacement already, which does not "
+            "match (achieve (greeted ?person))\")");
+}
+
 TEST_F(TransformationRules, ATransformationThatSignalsAnErrorFails) {
   eval(
       "\n(def-transformation-rule broken :fixes plain-greeting"
