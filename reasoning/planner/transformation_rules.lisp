@@ -239,6 +239,13 @@ with :replacements ((:path PATH :code CODE :matching SCHEMA :task ID) ...), or :
                                                        id schema)
                                                (format nil "the code of task ~a, ~s, does not match ~s"
                                                        id (%trace-form code) schema)))))
+                ;; A node runs one replacement, matched against the node's own code: a second
+                ;; would discard the first and bind its schema from code it was not matched on.
+                (when (%replaced-path-p path)
+                  (return-from apply
+                    (%rule-outcome :not-applicable
+                                   :reason (format nil "task ~a runs a replacement already, which this rule's would discard: a rule rewrites a node's own code, not an earlier rule's"
+                                                   id))))
                 (setq matched match)
                 (push (list variable id path schema) tasks)))))
         (setq tasks (nreverse tasks))
