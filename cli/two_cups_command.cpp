@@ -14,6 +14,7 @@
 #include "cli/two_cups_experiment.hpp"
 #include "learning/atomic_file.hpp"
 #include "learning/two_cups_plot.hpp"
+#include "sim/command_flags.hpp"
 #include "sim/progress_bar.hpp"
 #include "sim/world_file.hpp"
 #include "sim/world_reader.hpp"
@@ -29,6 +30,13 @@ namespace arplan::cli {
 
 namespace {
 
+using sim::count;
+using sim::flag;
+using sim::Flags;
+using sim::number;
+using sim::parse_flags;
+using sim::UsageError;
+
 constexpr const char* kUsage =
     "usage: rpl experiment two-cups [--seeds N] [--world W] [--plan FILE]\n"
     "                      [--distances CM,CM,...] [--timeout S] [--threads N]\n"
@@ -39,54 +47,6 @@ constexpr const char* kUsage =
 
 constexpr const char* kDefaultWorld = "examples/worlds/kitchen.rpl";
 constexpr const char* kDefaultPlan = "examples/pick-two-cups.rpl";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-using Flags = std::map<std::string, std::string>;
-
-Flags parse_flags(const std::vector<std::string>& args) {
-  static const char* const known[] = {"--seeds",   "--world",   "--plan", "--distances",
-                                      "--timeout", "--threads", "--out",  "--png"};
-  Flags flags;
-  for (size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    bool ok = false;
-    for (const char* k : known) ok |= a == k;
-    if (!ok) throw UsageError("unknown argument '" + a + "'");
-    if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-    if (flags.count(a)) throw UsageError(a + " given twice");
-    flags.emplace(a, args[++i]);
-  }
-  return flags;
-}
-
-const std::string* flag(const Flags& f, const std::string& name) {
-  const auto it = f.find(name);
-  return it == f.end() ? nullptr : &it->second;
-}
-
-double number(const std::string& text, const std::string& what) {
-  double v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
-    throw UsageError(what + " expects a number, got '" + text + "'");
-  }
-  return v;
-}
-
-long count(const Flags& f, const std::string& name, long fallback, long lo, long hi) {
-  const std::string* text = flag(f, name);
-  if (!text) return fallback;
-  long v = 0;
-  const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
-  if (ec != std::errc() || end != text->data() + text->size() || v < lo || v > hi) {
-    throw UsageError(name + " expects an integer from " + std::to_string(lo) + " to " +
-                     std::to_string(hi) + ", got '" + *text + "'");
-  }
-  return v;
-}
 
 // "20,25,30" in cm, to metres.
 std::vector<double> distance_list(const std::string& text) {
@@ -253,7 +213,9 @@ std::string csv(const std::vector<TwoCupsRow>& rows, int seeds,
 }
 
 int two_cups(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const Flags f = parse_flags(args);
+  const Flags f = parse_flags(
+      args, 1,
+      {"--seeds", "--world", "--plan", "--distances", "--timeout", "--threads", "--out", "--png"});
   TwoCupsRequest rq;
   rq.seeds = static_cast<int>(count(f, "--seeds", 10, 2, 10000));
   rq.threads = static_cast<int>(count(f, "--threads", 0, 1, 256));

@@ -14,6 +14,7 @@
 #include "learning/joint_distance.hpp"
 #include "learning/pla4man_experiment.hpp"
 #include "learning/sim_geometry.hpp"
+#include "sim/command_flags.hpp"
 #include "sim/navigation_noise.hpp"
 #include "sim/progress_bar.hpp"
 #include "sim/world_file.hpp"
@@ -27,6 +28,13 @@ extern const char* const kShippedModelsWorld;
 
 namespace {
 
+using sim::count;
+using sim::flag;
+using sim::Flags;
+using sim::number;
+using sim::parse_flags;
+using sim::UsageError;
+
 constexpr const char* kUsage =
     "usage: rpl experiment joint-distance [--world W] [--gsm FILE --gsm FILE] [--cup-sigma S]\n"
     "                      [--threshold P] [--samples N] [--seed S] [--png FILE]\n"
@@ -35,52 +43,6 @@ constexpr const char* kUsage =
     "                      [--png FILE]\n"
     "       rpl experiment two-cups ... (the planner's experiment: rpl experiment two-cups "
     "--help)\n";
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-using Flags = std::multimap<std::string, std::string>;
-
-Flags parse_flags(const std::vector<std::string>& args, std::initializer_list<const char*> known) {
-  Flags flags;
-  for (size_t i = 1; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    bool ok = false;
-    for (const char* k : known) ok |= a == k;
-    if (!ok) throw UsageError("unknown argument '" + a + "'");
-    if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-    if (a != "--gsm" && flags.count(a)) throw UsageError(a + " given twice");
-    flags.emplace(a, args[++i]);
-  }
-  return flags;
-}
-
-const std::string* flag(const Flags& f, const std::string& name) {
-  const auto it = f.find(name);
-  return it == f.end() ? nullptr : &it->second;
-}
-
-double number(const std::string& text, const std::string& what) {
-  double v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) {
-    throw UsageError(what + " expects a number, got '" + text + "'");
-  }
-  return v;
-}
-
-long count(const Flags& f, const std::string& name, long fallback, long lo, long hi) {
-  const std::string* text = flag(f, name);
-  if (!text) return fallback;
-  long v = 0;
-  const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), v);
-  if (ec != std::errc() || end != text->data() + text->size() || v < lo || v > hi) {
-    throw UsageError(name + " expects an integer from " + std::to_string(lo) + " to " +
-                     std::to_string(hi) + ", got '" + *text + "'");
-  }
-  return v;
-}
 
 uint64_t seed(const Flags& f) { return static_cast<uint64_t>(count(f, "--seed", 1, 0, LONG_MAX)); }
 
@@ -130,7 +92,8 @@ std::string fixed(double v, int decimals) {
 
 int joint_distance(const std::vector<std::string>& args, std::ostream& out) {
   const Flags f = parse_flags(
-      args, {"--world", "--gsm", "--cup-sigma", "--threshold", "--samples", "--seed", "--png"});
+      args, 1, {"--world", "--gsm", "--cup-sigma", "--threshold", "--samples", "--seed", "--png"},
+      {"--gsm"});
   JointDistanceRequest rq;
   if (const std::string* s = flag(f, "--cup-sigma")) rq.cup_sigma = number(*s, "--cup-sigma");
   if (!(rq.cup_sigma >= 0)) throw UsageError("--cup-sigma must not be negative");
@@ -182,8 +145,10 @@ std::vector<double> sigma_list(const std::string& text) {
 }
 
 int pla4man_vs_fixed(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
-  const Flags f = parse_flags(args, {"--world", "--arm", "--gsm", "--episodes", "--seed",
-                                     "--threads", "--sigmas", "--png"});
+  const Flags f = parse_flags(
+      args, 1,
+      {"--world", "--arm", "--gsm", "--episodes", "--seed", "--threads", "--sigmas", "--png"},
+      {"--gsm"});
   Pla4manRequest rq;
   if (const std::string* a = flag(f, "--arm")) {
     if (*a != "left" && *a != "right") throw UsageError("--arm expects left or right");
