@@ -141,14 +141,18 @@
                    (format nil "it is not faster (~,2f s against ~,2f s)"
                            (getf evaluation :mean-duration) (getf current :mean-duration))))))
 
-(defun plan-transformationally (plan &key (seeds 10) (timeout 60) (max-iterations 10) rules
-                                          stream)
-  "Improves the top-level plan PLAN by transformational planning: projects it under seeds 1 to
-SEEDS, finds its behaviour flaws, applies the rules (RULES, default all) that fix them, projects
-each candidate under the same seeds, and keeps the fastest one that is faster on average and
-succeeds at least as often. Stops when no flaw is left, no rule helps, MAX-ITERATIONS are done
-or TIMEOUT seconds of real time have passed, and leaves the best plan's replacements in place.
-Prints each iteration on STREAM when given. Returns the report, a plist (see the README)."
+;;; One planning run's fixed parts: what is planned, with what, until when; and how many
+;;; projections it has made.
+(defstruct %planning plan base seeds rules deadline stream (projections 0))
+
+(defun %evaluate (planning replacements)
+  (let ((e (%evaluate-plan (%planning-plan planning) (%planning-base planning) replacements
+                           (%planning-seeds planning) (%planning-rules planning)
+                           (%planning-deadline planning))))
+    (incf (%planning-projections planning) (length (getf e :runs)))
+    e))
+
+(defun %check-planning-arguments (plan seeds timeout max-iterations rules stream)
   (unless (member plan *top-level-plans*)
     (error "plan-transformationally: ~s is not a top-level plan (the plans: ~{~a~^ ~})"
            plan *top-level-plans*))
@@ -167,122 +171,137 @@ Prints each iteration on STREAM when given. Returns the report, a plist (see the
            rules))
   (dolist (r rules) (%known-rule r 'plan-transformationally))
   (unless (or (null stream) (eq stream t) (streamp stream))
-    (error "plan-transformationally: :stream must be nil, t or a stream, not ~s" stream))
-  (let* ((rules (or rules (transformation-rules)))
-         (started (%planner-seconds))
-         (deadline (+ started timeout))
-         (base (%code-replacements))
+    (error "plan-transformationally: :stream must be nil, t or a stream, not ~s" stream)))
+
+;;; What became of one candidate of the plan CURRENT evaluated: the report's entry, and the
+;;; candidate's evaluation when it was projected.
+(defun %try-candidate (planning current candidate)
+  (let ((entry (list :rule (getf candidate :rule) :flaw (getf candidate :flaw))))
+    (cond
+      ((not (eq (getf candidate :status) :applied))
+       (values (list* :status (getf candidate :status) :reason (getf candidate :reason) entry)
+               nil))
+      ((%adds-nothing-p (getf current :replacements) (getf candidate :replacements))
+       (values (list* :status :no-change :reason "the plan already has this code" entry) nil))
+      (t
+       (let* ((new (mapcar (lambda (r)
+                             (list* :rule (getf candidate :rule)
+                                    :flaw (getf (getf candidate :flaw) :class) r))
+                           (getf candidate :replacements)))
+              (evaluation (%evaluate planning
+                                     (%merge-replacements (getf current :replacements) new))))
+         (multiple-value-bind (verdict reason) (%candidate-verdict candidate current evaluation)
+           (values (append (list :status verdict :reason reason)
+                           (unless (eq verdict :timed-out)
+                             (list :after (%evaluation-summary evaluation)))
+                           entry)
+                   evaluation)))))))
+
+(defun %print-candidate (stream entry)
+  (let ((after (getf entry :after)))
+    (%say stream "  rule ~a on ~a: ~a~@[: ~a~]~%" (getf entry :rule)
+          (%describe-flaw (getf entry :flaw))
+          (if (eq (getf entry :status) :improves)
+              (format nil "mean ~,2f s, success ~a%" (getf after :mean-duration)
+                      (%percent (getf after :success-rate)))
+              (string-downcase (symbol-name (getf entry :status))))
+          (cond ((eq (getf entry :status) :improves) nil)
+                (after (format nil "~a (mean ~,2f s, success ~a%)" (getf entry :reason)
+                               (getf after :mean-duration) (%percent (getf after :success-rate))))
+                (t (getf entry :reason))))))
+
+;;; Iteration K from the plan CURRENT evaluated: every candidate its runs gave is tried (until
+;;; the time runs out), the fastest improving one wins. Returns the iteration's report entry,
+;;; the winner's evaluation (nil when none), and whether the time ran out.
+(defun %planning-iteration (planning k current)
+  (let ((stream (%planning-stream planning)) (tried nil) (best nil) (best-entry nil)
+        (timed-out nil))
+    (%say stream "iteration ~d~%" k)
+    (dolist (flaw (getf current :flaws))
+      (%say stream "  flaw ~a (~{~a~^ < ~})~%" (%describe-flaw flaw) (rest (getf flaw :classes))))
+    (unless (getf current :candidates) (%say stream "  no rule fixes these flaws~%"))
+    (dolist (candidate (getf current :candidates))
+      (if timed-out
+          (let ((entry (list :status :not-tried :rule (getf candidate :rule)
+                             :flaw (getf candidate :flaw))))
+            (%print-candidate stream entry)
+            (push entry tried))
+          (multiple-value-bind (entry evaluation) (%try-candidate planning current candidate)
+            (when (eq (getf entry :status) :timed-out) (setq timed-out t))
+            (when (and (eq (getf entry :status) :improves)
+                       (or (null best)
+                           (< (getf evaluation :mean-duration) (getf best :mean-duration))))
+              (setq best evaluation best-entry entry))
+            (%print-candidate stream entry)
+            (push entry tried))))
+    (when best-entry (setf (getf best-entry :status) :accepted))
+    (when best
+      (%say stream "  applied ~a: mean ~,2f s -> ~,2f s, success ~a% -> ~a%~%"
+            (getf best-entry :rule) (getf current :mean-duration) (getf best :mean-duration)
+            (%percent (getf current :success-rate)) (%percent (getf best :success-rate))))
+    (values (list :iteration k :before (%evaluation-summary current) :flaws (getf current :flaws)
+                  :candidates (nreverse tried) :applied (and best-entry (getf best-entry :rule)))
+            best timed-out)))
+
+(defun %print-planning-end (stream stopped original current projections seconds)
+  (%say stream "stopped: ~a~%" (%stop-reason stopped))
+  (let ((warned (+ (%warning-count (getf original :runs))
+                   (if (eq current original) 0 (%warning-count (getf current :runs))))))
+    (when (> warned 0)
+      (%say stream "~d projection~:p of the original and the best plan wrote warnings (ARPLACE extrapolating, say); the report keeps them~%"
+            warned)))
+  (%say stream "best: mean ~,2f s (~,2f s before), success ~a% (~a% before); ~d projection~:p in ~,2f s~%"
+        (getf current :mean-duration) (getf original :mean-duration)
+        (%percent (getf current :success-rate)) (%percent (getf original :success-rate))
+        projections seconds))
+
+(defun plan-transformationally (plan &key (seeds 10) (timeout 60) (max-iterations 10) rules
+                                          stream)
+  "Improves the top-level plan PLAN by transformational planning: projects it under seeds 1 to
+SEEDS, finds its behaviour flaws, applies the rules (RULES, default all) that fix them, projects
+each candidate under the same seeds, and keeps the fastest one that is faster on average and
+succeeds at least as often. Stops when no flaw is left, no rule helps, MAX-ITERATIONS are done
+or TIMEOUT seconds of real time have passed, and leaves the best plan's replacements in place.
+Prints each iteration on STREAM when given. Returns the report, a plist (see the README)."
+  (%check-planning-arguments plan seeds timeout max-iterations rules stream)
+  (let* ((started (%planner-seconds))
+         (planning (make-%planning :plan plan :base (%code-replacements) :seeds seeds
+                                   :rules (or rules (transformation-rules))
+                                   :deadline (+ started timeout) :stream stream))
          (saved-seed (projection-seed))
-         (projections 0)
-         (current nil) (original nil) (iterations nil) (stopped nil))
-    (flet ((evaluate (replacements)
-             (let ((e (%evaluate-plan plan base replacements seeds rules deadline)))
-               (incf projections (length (getf e :runs)))
-               e)))
-      (unwind-protect
-           (progn
-             (setq original (evaluate nil) current original)
-             (%say stream "~a, ~:[~d of ~d seeds before the time ran out~;~*~d seed~:p~]: mean ~,2f s, success ~a%~%"
-                   plan (getf current :complete) (length (getf current :runs)) seeds
-                   (getf current :mean-duration) (%percent (getf current :success-rate)))
-             (when (getf current :error)
-               (error "plan-transformationally: ~a cannot run (seed ~a): ~a" plan
-                      (getf (getf current :error) :seed) (getf (getf current :error) :message)))
-             (unless (getf current :complete) (setq stopped :timeout))
-             (do ((k 1 (+ k 1))) (stopped)
-               (cond
-                 ((null (getf current :flaws)) (setq stopped :no-flaws))
-                 ((> k max-iterations) (setq stopped :max-iterations))
-                 (t
-                  (%say stream "iteration ~d~%" k)
-                  (let ((tried nil) (best nil))
-                    (dolist (flaw (getf current :flaws))
-                      (%say stream "  flaw ~a (~{~a~^ < ~})~%" (%describe-flaw flaw)
-                            (rest (getf flaw :classes))))
-                    (when (null (getf current :candidates))
-                      (%say stream "  no rule fixes these flaws~%"))
-                    (dolist (candidate (getf current :candidates))
-                      (let ((entry (list :rule (getf candidate :rule)
-                                         :flaw (getf candidate :flaw))))
-                        (cond
-                          (stopped (setf (getf entry :status) :not-tried))
-                          ((not (eq (getf candidate :status) :applied))
-                           (setf (getf entry :status) (getf candidate :status)
-                                 (getf entry :reason) (getf candidate :reason)))
-                          ((%adds-nothing-p (getf current :replacements)
-                                            (getf candidate :replacements))
-                           (setf (getf entry :status) :no-change
-                                 (getf entry :reason) "the plan already has this code"))
-                          (t
-                           (let* ((new (mapcar (lambda (r)
-                                                 (list* :rule (getf candidate :rule)
-                                                        :flaw (getf (getf candidate :flaw) :class)
-                                                        r))
-                                               (getf candidate :replacements)))
-                                  (evaluation (evaluate (%merge-replacements
-                                                         (getf current :replacements) new))))
-                             (multiple-value-bind (verdict reason)
-                                 (%candidate-verdict candidate current evaluation)
-                               (setf (getf entry :status) verdict
-                                     (getf entry :reason) reason)
-                               (unless (eq verdict :timed-out)
-                                 (setf (getf entry :after) (%evaluation-summary evaluation)))
-                               (when (eq verdict :timed-out) (setq stopped :timeout))
-                               (when (and (eq verdict :improves)
-                                          (or (null best)
-                                              (< (getf evaluation :mean-duration)
-                                                 (getf (cdr best) :mean-duration))))
-                                 (setq best (cons entry evaluation)))))))
-                        (%say stream "  rule ~a on ~a: ~a~@[: ~a~]~%" (getf entry :rule)
-                              (%describe-flaw (getf entry :flaw))
-                              (case (getf entry :status)
-                                (:improves (format nil "mean ~,2f s, success ~a%"
-                                                   (getf (getf entry :after) :mean-duration)
-                                                   (%percent (getf (getf entry :after) :success-rate))))
-                                (t (string-downcase (symbol-name (getf entry :status)))))
-                              (if (getf entry :after)
-                                  (and (not (eq (getf entry :status) :improves))
-                                       (format nil "~a (mean ~,2f s, success ~a%)" (getf entry :reason)
-                                               (getf (getf entry :after) :mean-duration)
-                                               (%percent (getf (getf entry :after) :success-rate))))
-                                  (getf entry :reason)))
-                        (push entry tried)))
-                    (when best (setf (getf (car best) :status) :accepted))
-                    (push (list :iteration k
-                                :before (%evaluation-summary current)
-                                :flaws (getf current :flaws)
-                                :candidates (nreverse tried)
-                                :applied (and best (getf (car best) :rule)))
-                          iterations)
-                    (cond (best
-                           (%say stream "  applied ~a: mean ~,2f s -> ~,2f s, success ~a% -> ~a%~%"
-                                 (getf (car best) :rule) (getf current :mean-duration)
-                                 (getf (cdr best) :mean-duration)
-                                 (%percent (getf current :success-rate))
-                                 (%percent (getf (cdr best) :success-rate)))
-                           (setq current (cdr best)))
-                          ((not stopped) (setq stopped :no-improvement))))))))
-        (projection-seed saved-seed)
-        (%set-code-replacements base)
-        (when current (install-replacements (getf current :replacements)))))
-    (let ((report (list :plan plan :seeds seeds :stopped stopped
-                        :original (%evaluation-summary original)
-                        :best (%evaluation-summary current)
-                        :replacements (getf current :replacements)
-                        :iterations (nreverse iterations)
-                        :projections projections
-                        :seconds (- (%planner-seconds) started))))
-      (%say stream "stopped: ~a~%" (%stop-reason stopped))
-      (let ((warned (+ (%warning-count (getf original :runs))
-                       (if (eq current original) 0 (%warning-count (getf current :runs))))))
-        (when (> warned 0)
-          (%say stream "~d projection~:p of the original and the best plan wrote warnings (ARPLACE extrapolating, say); the report keeps them~%"
-                warned)))
-      (%say stream "best: mean ~,2f s (~,2f s before), success ~a% (~a% before); ~d projection~:p in ~,2f s~%"
-            (getf current :mean-duration) (getf original :mean-duration)
-            (%percent (getf current :success-rate)) (%percent (getf original :success-rate))
-            projections (getf report :seconds))
-      report)))
+         (original nil) (current nil) (iterations nil) (stopped nil))
+    (unwind-protect
+         (progn
+           (setq original (%evaluate planning nil) current original)
+           (%say stream "~a, ~:[~d of ~d seeds before the time ran out~;~*~d seed~:p~]: mean ~,2f s, success ~a%~%"
+                 plan (getf current :complete) (length (getf current :runs)) seeds
+                 (getf current :mean-duration) (%percent (getf current :success-rate)))
+           (when (getf current :error)
+             (error "plan-transformationally: ~a cannot run (seed ~a): ~a" plan
+                    (getf (getf current :error) :seed) (getf (getf current :error) :message)))
+           (unless (getf current :complete) (setq stopped :timeout))
+           (do ((k 1 (+ k 1))) (stopped)
+             (cond ((null (getf current :flaws)) (setq stopped :no-flaws))
+                   ((> k max-iterations) (setq stopped :max-iterations))
+                   (t (multiple-value-bind (iteration best timed-out)
+                          (%planning-iteration planning k current)
+                        (push iteration iterations)
+                        (when best (setq current best))
+                        (cond (timed-out (setq stopped :timeout))
+                              ((null best) (setq stopped :no-improvement))))))))
+      (projection-seed saved-seed)
+      (%set-code-replacements (%planning-base planning))
+      (when current (install-replacements (getf current :replacements))))
+    (let ((seconds (- (%planner-seconds) started)))
+      (%print-planning-end stream stopped original current (%planning-projections planning)
+                           seconds)
+      (list :plan plan :seeds seeds :stopped stopped
+            :original (%evaluation-summary original)
+            :best (%evaluation-summary current)
+            :replacements (getf current :replacements)
+            :iterations (nreverse iterations)
+            :projections (%planning-projections planning)
+            :seconds seconds))))
 
 (defun %stop-reason (stopped)
   (case stopped
