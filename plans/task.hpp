@@ -24,13 +24,13 @@ struct Task {
   uint32_t id = 0;
   Task* parent = nullptr;
   std::vector<Task*> children;
-  Value name;    // its path element, e.g. (goal (achieve (entity-picked-up cup-1)))
-  Value path;    // its path: its name, then its parent's path
-  Value thunk;   // the function it runs
-  Value code;    // the form it was made from: its entry in the code tree
+  Value name;           // its path element, e.g. (goal (achieve (entity-picked-up cup-1)))
+  Value path;           // its path: its name, then its parent's path
+  Value thunk;          // the function it runs
+  Value code;           // the form it was made from: its entry in the code tree
   Value replaced_code;  // when a code-tree replacement runs instead: the code it replaced
-  Value result;  // when succeeded
-  Value error;   // the condition, when failed
+  Value result;         // when succeeded
+  Value error;          // the condition, when failed
   TaskStatus status = TaskStatus::Created;
   bool evaporating = false;  // asked to evaporate and not ended yet
   bool unwinding = false;    // Fiber::Unwind has been thrown into it
