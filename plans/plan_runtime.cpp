@@ -1,6 +1,10 @@
 #include "plans/plan_runtime.hpp"
 
+#include <boost/context/detail/exception.hpp>
+#include <exception>
+
 #include "runtime/errors.hpp"
+#include "runtime/fiber.hpp"
 
 namespace arplan::plans {
 
@@ -11,6 +15,29 @@ constexpr const char* kPlanRuntimeSymbol = "%plan-runtime";
 const ForeignClass kPlanRuntimeClass{
     "plan-runtime", [](void* data, Marker& m) { static_cast<PlanRuntime*>(data)->trace(m); },
     [](void* data) { delete static_cast<PlanRuntime*>(data); }};
+
+// Why a module's call ended other than by answering or by a plan failure of its own.
+struct ModuleFault {
+  std::string text;
+  Value original = Value::nil();  // the Lisp error, if it was one
+};
+
+// Signals a process-module-failure in the calling task: a plan failure naming the module and,
+// by its task-path, the task.
+[[noreturn]] void signal_module_failure(Ctx& cx, const std::string& module, ModuleFault fault) {
+  Runtime& rt = cx.rt;
+  rt.load_deferred(cx);
+  StackMark mark(cx);
+  Value& original = cx.push(fault.original);
+  Value& text = cx.push(rt.make_string("process module " + module + " failed: " + fault.text));
+  Value& args = cx.push(Value::nil());
+  Value failure = cx.call(Value::object(rt.intern("make-condition")),
+                          {Value::object(rt.intern("process-module-failure")), rt.keyword("module"),
+                           Value::object(rt.intern(module)), rt.keyword("original"), original,
+                           rt.keyword("format-control"), rt.make_string("~a"),
+                           rt.keyword("format-arguments"), rt.cons(text, args)});
+  throw_condition(cx, failure);
+}
 
 }  // namespace
 
@@ -80,7 +107,35 @@ Value PlanRuntime::execute(Ctx& cx, const std::string& name, Value action) {
   m.busy_with = self;
   StackMark mark(cx);
   cx.push(action);
-  return m.fn(cx, action);
+  // Plan failures are the module's answer and pass as they are; so do evaporation, non-local
+  // exits and an interruption. Anything else (a Lisp error, a C++ exception of any kind) must
+  // not cross the task's fiber as it is: it becomes a plan failure that names the module. The
+  // failure is signalled after the catch block, with the context as the call found it.
+  ContextState state(cx);
+  ModuleFault fault;
+  try {
+    return m.fn(cx, action);
+  } catch (LispThrow& e) {
+    Value c = e.condition.get();
+    Value kind = c.is(Type::Condition) ? c.as<Condition>()->kind : Value::nil();
+    if (!kind.is(Type::Symbol) || rt_.subtype_of(kind, Value::object(rt_.intern("plan-failure"))) ||
+        !rt_.subtype_of(kind, Value::object(rt_.sym.error)))
+      throw;
+    fault = {condition_message(cx, c), c};
+  } catch (NonLocalExit&) {
+    throw;
+  } catch (Fiber::Unwind&) {
+    throw;
+  } catch (const boost::context::detail::forced_unwind&) {
+    throw;
+  } catch (const std::exception& e) {
+    fault.text = std::string("a C++ exception: ") + e.what();
+  } catch (...) {
+    fault.text = "a C++ exception that is not a std::exception";
+  }
+  state.restore(cx);
+  cx.push(fault.original);
+  signal_module_failure(cx, name, std::move(fault));
 }
 
 void PlanRuntime::trace(Marker& m) const {

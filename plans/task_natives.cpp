@@ -106,8 +106,25 @@ Value set_run_header(Ctx& cx, const Value* a, int) {
   return a[1];
 }
 
-Value pm_execute(Ctx& cx, const Value* a, int) {
+Value pm_execute_now(Ctx& cx, const Value* a, int) {
+  if (!a[0].is(Type::Symbol) || a[0].is_nil()) type_error(cx, a[0], "a symbol naming the module");
   return plans_of(cx).execute(cx, std::string(symbol_name(a[0])), a[1]);
+}
+
+// (pm-execute MODULE ACTION [:timeout SECONDS]): with a timeout, %pm-execute-within races the
+// action against the simulated clock.
+Value pm_execute(Ctx& cx, const Value* a, int n) {
+  if (n == 2) return pm_execute_now(cx, a, n);
+  if (n != 4 || a[2] != cx.rt.keyword("timeout"))
+    simple_error(cx, "pm-execute: after MODULE and ACTION only :timeout SECONDS may follow");
+  const double seconds = as_real(cx, a[3]);
+  if (!std::isfinite(seconds) || seconds < 0)
+    type_error(cx, a[3], "a timeout: a finite number of seconds, at least 0");
+  if (!a[0].is(Type::Symbol) || a[0].is_nil()) type_error(cx, a[0], "a symbol naming the module");
+  if (!plans_of(cx).has_process_module(std::string(symbol_name(a[0]))))
+    simple_error(cx,
+                 "no process module named " + std::string(symbol_name(a[0])) + " is registered");
+  return cx.call(Value::object(cx.rt.intern("%pm-execute-within")), {a[0], a[1], a[3]});
 }
 
 Value register_process_module_native(Ctx& cx, const Value* a, int) {
@@ -232,8 +249,12 @@ void install_task_natives(Runtime& rt) {
   rt.define_native("%set-run-header", set_run_header, 2,
                    "(%set-run-header KEY VALUE): records VALUE under KEY in the next run's trace "
                    "header; nil removes it.");
-  rt.define_native("pm-execute", pm_execute, 2,
-                   "(pm-execute MODULE ACTION): runs ACTION on the process module named MODULE.");
+  rt.define_native("pm-execute", pm_execute, Arity(2, 4),
+                   "(pm-execute MODULE ACTION [:timeout SECONDS]): runs ACTION on the process "
+                   "module named MODULE; past SECONDS of simulated time the action evaporates "
+                   "and a process-module-timeout fails the calling task.");
+  rt.define_native("%pm-execute", pm_execute_now, 2,
+                   "(%pm-execute MODULE ACTION): pm-execute without a timeout.");
   rt.define_native("register-process-module", register_process_module_native, 2,
                    "(register-process-module NAME FUNCTION): FUNCTION runs each action given to "
                    "the module NAME.");

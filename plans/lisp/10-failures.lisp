@@ -36,6 +36,15 @@
 (defun %composite-failure (failures)
   (make-condition 'composite-failure :failures failures))
 
+;; A process module that failed other than by a plan failure of its own: a Lisp error (kept as
+;; ORIGINAL) or a C++ exception. Its message names the module, as its task-path names the task.
+(define-condition process-module-failure (plan-failure)
+  ((module :initarg :module :initform nil :reader failure-module)
+   (original :initarg :original :initform nil :reader process-module-original)))
+;; (pm-execute MODULE ACTION :timeout SECONDS) when the module had not answered in time.
+(define-condition process-module-timeout (process-module-failure)
+  ((timeout :initarg :timeout :initform nil :reader failure-timeout)))
+
 (define-condition navigation-failure (plan-failure)
   ((reason :initarg :reason :initform nil :reader failure-reason)))
 (define-condition perception-failure (plan-failure)

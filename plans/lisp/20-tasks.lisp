@@ -249,3 +249,21 @@ matches its value), whose ?variables CODE sees bound, e.g. the node's designator
   (let ((name (first (current-task-path))))
     (when (and (consp name) (eq (first name) 'goal))
       (%record-goal (second name)))))
+
+;; pm-execute with a timeout: the action runs in a child task raced against the timeout's. At
+;; the deadline the action's task evaporates (its cleanups run, the module passes to the next
+;; task in its queue) and the calling task fails with a process-module-timeout.
+(defun %pm-execute-within (module action timeout)
+  (let* ((answered nil)
+         (result (%run-children :pursue (list (list 'pm-execute module) (list 'timeout timeout))
+                                (list (lambda () (prog1 (%pm-execute module action)
+                                                   (setq answered t)))
+                                      (lambda () (wait-duration timeout)))
+                                (list (list 'pm-execute module action)
+                                      (list 'wait-duration timeout))
+                                nil)))
+    (if answered
+        result
+        (fail 'process-module-timeout :module module :timeout timeout
+              :format-control "process module ~a did not answer within ~a s"
+              :format-arguments (list module timeout)))))

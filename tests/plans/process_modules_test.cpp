@@ -57,10 +57,11 @@ TEST_F(ProcessModuleTest, AFailingActionIsAPlanFailureAndFreesTheModule) {
                "                         (pm-execute 'gripper (an action (object cup)))))"),
             "cup");
   EXPECT_EQ(calls, (std::vector<std::string>{"glass@0.0", "cup@2.0"}));
-  // The module's error ends its task; the parent sees it as a task-error, a plan failure.
+  // The module's error becomes a plan failure naming the module, in the task it ran in.
   EXPECT_EQ(ev("(top-level (handler-case (seq (pm-execute 'gripper (an action (object glass))))"
                "  (plan-failure (f) (format nil \"~a\" f))))"),
-            "\"the gripper cannot hold glass (in task ((seq 0) (top-level anonymous)))\"");
+            "\"process module gripper failed: the gripper cannot hold glass "
+            "(in task ((seq 0) (top-level anonymous)))\"");
 }
 
 TEST_F(ProcessModuleTest, AnActionEvaporatedWhileRunningHandsTheModuleOn) {
