@@ -1,4 +1,6 @@
 // The rpl program: run a plan file, evaluate an expression, or start the REPL.
+#include <signal.h>
+
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -191,4 +193,9 @@ int run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) { finish(run(argc, argv)); }
+int main(int argc, char** argv) {
+  // Past a file-size limit a write then fails with EFBIG, which the writers report (the file
+  // named, the old one kept), instead of the signal killing rpl part-way through.
+  ::signal(SIGXFSZ, SIG_IGN);
+  finish(run(argc, argv));
+}

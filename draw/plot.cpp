@@ -154,11 +154,13 @@ std::string temporary_beside(const std::string& path) {
 struct Output {
   std::FILE* file;
   bool ok = true;
+  int error = 0;  // the errno of the first write that failed (ENOSPC, EFBIG, EIO)
 };
 
 cairo_status_t write_to(void* closure, const unsigned char* data, unsigned int length) {
   auto* out = static_cast<Output*>(closure);
   if (std::fwrite(data, 1, length, out->file) != length) {
+    if (out->ok) out->error = errno;
     out->ok = false;
     return CAIRO_STATUS_WRITE_ERROR;
   }
@@ -200,13 +202,17 @@ void write_page(const std::string& path, int w, int h,
     if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(s);
     cairo_surface_destroy(s);
   }
-  const int write_errno = errno;
+  // fclose flushes what stdio still buffers: a full disk may show only here.
+  const bool flushed = std::fflush(file) == 0;
+  const int flush_errno = errno;
   const bool closed = std::fclose(file) == 0;
-  if (status != CAIRO_STATUS_SUCCESS || !out.ok || !closed ||
+  const int close_errno = errno;
+  if (status != CAIRO_STATUS_SUCCESS || !out.ok || !flushed || !closed ||
       std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = status != CAIRO_STATUS_SUCCESS && !(status == CAIRO_STATUS_WRITE_ERROR)
+    const int error = !out.ok ? out.error : !flushed ? flush_errno : !closed ? close_errno : errno;
+    const std::string why = status != CAIRO_STATUS_SUCCESS && status != CAIRO_STATUS_WRITE_ERROR
                                 ? cairo_status_to_string(status)
-                                : std::strerror(out.ok && closed ? errno : write_errno);
+                                : std::strerror(error);
     std::remove(tmp.c_str());
     throw DrawError("cannot write " + path + ": " + why);
   }

@@ -6,6 +6,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "learning/atomic_file.hpp"
+
 namespace arplan::learning {
 
 int ExperienceSet::positions() const {
@@ -164,22 +166,10 @@ ExperienceSet read_experience(const std::string& path) {
 }
 
 void write_experience(const ExperienceSet& set, const std::string& path) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << experience_csv(set);
-    out.close();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(temporary, ignored);
-      throw ExperienceError(path + ": cannot write the experience set");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw ExperienceError(path + ": cannot write the experience set");
+  try {
+    write_file_atomically(path, experience_csv(set));
+  } catch (const std::runtime_error& e) {
+    throw ExperienceError(std::string(e.what()) + " (the experience set)");
   }
 }
 

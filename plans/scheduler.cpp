@@ -98,6 +98,7 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
   timer_sequence_ = 0;
   code_tree_.clear_recorded();
   running_ = true;
+  interrupted_ = false;
   std::exception_ptr fatal;
   bool deadlocked = false;
   std::string deadlock;
@@ -105,7 +106,16 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
   try {
     root = make_task(cx, nullptr, name, thunk, code);
     wake(root);
+    bool evaporating_for_interrupt = false;
     while (!has_ended(root->status)) {
+      // An interruption ends the whole run, whichever task it reached (or none, between two
+      // steps): every task evaporates, running its cleanups, before any handler in the plan
+      // could take it for a failure and retry.
+      if (!evaporating_for_interrupt &&
+          (interrupted_ || rt_.interrupt_requested.exchange(false, std::memory_order_relaxed))) {
+        interrupted_ = evaporating_for_interrupt = true;
+        evaporate(root);
+      }
       if (!urgent_.empty() || !ready_.empty()) {
         std::deque<Task*>& queue = urgent_.empty() ? ready_ : urgent_;
         Task* t = queue.front();
@@ -138,6 +148,10 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
     if (fatal) std::rethrow_exception(fatal);
     simple_error(cx, "the plan's tasks wait for each other and cannot even evaporate");
   }
+  if (interrupted_)
+    signal_error(cx, rt_.sym.interrupted,
+                 "interrupted at t=" + std::to_string(now_) +
+                     " s of the plan: its tasks evaporated, their cleanups run");
   if (deadlocked) simple_error(cx, deadlock);
   if (root->status == TaskStatus::Failed) signal_top_level_failure(cx, root);
   return root->result;
@@ -190,6 +204,10 @@ void Scheduler::start_fiber(Task* t) {
         } catch (LispThrow& e) {
           t->error = e.condition.get();
           end = TaskStatus::Failed;
+          if (t->error.is(Type::Condition) &&
+              fcx.rt.subtype_of(t->error.as<Condition>()->kind,
+                                Value::object(fcx.rt.sym.interrupted)))
+            interrupted_ = true;
         } catch (NonLocalExit&) {
           t->error = make_condition(fcx, Value::object(fcx.rt.sym.control_error),
                                     "return-from or throw cannot leave the task it was made in");

@@ -98,6 +98,7 @@ class Scheduler {
   Task* running_task_ = nullptr;  // the task whose fiber runs now
   double now_ = 0;
   bool running_ = false;
+  bool interrupted_ = false;  // Ctrl-C (Interpreter::interrupt) reached this run
 };
 
 }  // namespace arplan::plans

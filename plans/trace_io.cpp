@@ -392,11 +392,12 @@ void write_file_atomically(const std::string& path, const std::string& text) {
   std::string temporary = path + ".tmp-" + std::to_string(::getpid());
   {
     FileDescriptor fd(::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
-    if (fd.get() < 0) fail_io(temporary, "create");
+    // Errors name the target: the temporary file is an implementation detail, removed below.
+    if (fd.get() < 0) fail_io(path, "create");
     try {
-      write_all(fd.get(), text, temporary);
-      if (::fsync(fd.get()) != 0) fail_io(temporary, "flush");
-      if (::close(fd.release()) != 0) fail_io(temporary, "close");
+      write_all(fd.get(), text, path);
+      if (::fsync(fd.get()) != 0) fail_io(path, "flush");
+      if (::close(fd.release()) != 0) fail_io(path, "close");
     } catch (...) {
       ::unlink(temporary.c_str());
       throw;

@@ -76,6 +76,11 @@ if(ARPLAN_BUILD_SIM)
 endif()
 
 if(ARPLAN_BUILD_SIM)
+  # Outputs written where they cannot be: a missing directory, ENOTDIR, a full disk (ulimit -f).
+  add_test(NAME cli.output_faults
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_faults.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.output_faults PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl output fault checks passed")
   add_test(NAME cli.arplace_command
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/arplace_command.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.arplace_command PROPERTIES PASS_REGULAR_EXPRESSION
