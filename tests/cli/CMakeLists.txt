@@ -81,6 +81,11 @@ if(ARPLAN_BUILD_SIM)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/output_faults.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.output_faults PROPERTIES PASS_REGULAR_EXPRESSION
                        "all rpl output fault checks passed")
+  # SIGINT to the REPL during a long projection, then the next plan.
+  add_test(NAME cli.repl_interrupt
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/repl_interrupt.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.repl_interrupt PROPERTIES PASS_REGULAR_EXPRESSION
+                       "all rpl REPL interrupt checks passed" TIMEOUT 60)
   add_test(NAME cli.arplace_command
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/arplace_command.sh $<TARGET_FILE:rpl> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.arplace_command PROPERTIES PASS_REGULAR_EXPRESSION
