@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Every file rpl writes (rpl run --trace/--dot, rpl sim --png, rpl arplace --png, rpl plan
-# --out/--report) into a place it cannot write: a directory that does not exist, a "directory"
+# Every file rpl writes (rpl run --trace/--dot, rpl sim --png, rpl arplace --png/--csv, rpl
+# plan --out/--report) into a place it cannot write: a directory that does not exist, a "directory"
 # that is a regular file (ENOTDIR: unlike permission bits this also stops root, as CI runs),
 # and a full disk, stood in for by a file-size limit of 0 (ulimit -f 0: writes fail with EFBIG;
 # rpl ignores SIGXFSZ, so the limit must not kill it). Each is one clear error naming the file,
@@ -59,6 +59,8 @@ check "rpl sim render --png" k.png sim render --world "$WORLD" --png @FILE@
 check "rpl sim render --png (SVG)" k.svg sim render --world "$WORLD" --png @FILE@
 check "rpl arplace --png" m.png arplace --cup 0,0.1 --gsm "$DATA/circle-left.gsm.json" \
   --gsm "$DATA/circle-right.gsm.json" --png @FILE@
+check "rpl arplace --csv" m.csv arplace --cup 0,0.1 --gsm "$DATA/circle-left.gsm.json" \
+  --gsm "$DATA/circle-right.gsm.json" --csv @FILE@
 check "rpl plan --out" new.rpl plan "$PLAN" --world "$WORLD" --seeds 1 --max-iterations 1 --out @FILE@
 check "rpl plan --report" r.json plan "$PLAN" --world "$WORLD" --seeds 1 --max-iterations 1 \
   --report @FILE@
