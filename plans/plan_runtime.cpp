@@ -30,12 +30,14 @@ struct ModuleFault {
   StackMark mark(cx);
   Value& original = cx.push(fault.original);
   Value& text = cx.push(rt.make_string("process module " + module + " failed: " + fault.text));
+  Value& control = cx.push(rt.make_string("~a"));
   Value& args = cx.push(Value::nil());
-  Value failure = cx.call(Value::object(rt.intern("make-condition")),
-                          {Value::object(rt.intern("process-module-failure")), rt.keyword("module"),
-                           Value::object(rt.intern(module)), rt.keyword("original"), original,
-                           rt.keyword("format-control"), rt.make_string("~a"),
-                           rt.keyword("format-arguments"), rt.cons(text, args)});
+  args = rt.cons(text, args);
+  Value failure =
+      cx.call(Value::object(rt.intern("make-condition")),
+              {Value::object(rt.intern("process-module-failure")), rt.keyword("module"),
+               Value::object(rt.intern(module)), rt.keyword("original"), original,
+               rt.keyword("format-control"), control, rt.keyword("format-arguments"), args});
   throw_condition(cx, failure);
 }
 

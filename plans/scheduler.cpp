@@ -112,7 +112,8 @@ Value Scheduler::run(Ctx& cx, Value name, Value thunk, Value code) {
       // steps): every task evaporates, running its cleanups, before any handler in the plan
       // could take it for a failure and retry.
       if (!evaporating_for_interrupt &&
-          (interrupted_ || rt_.interrupt_requested.exchange(false, std::memory_order_relaxed))) {
+          (interrupted_ || (rt_.interrupt_requested.load(std::memory_order_relaxed) &&
+                            rt_.interrupt_requested.exchange(false, std::memory_order_relaxed)))) {
         interrupted_ = evaporating_for_interrupt = true;
         evaporate(root);
       }

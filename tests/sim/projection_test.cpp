@@ -131,12 +131,19 @@ TEST(Projection, ProcessModuleFailuresArePlanFailuresWithTheSimsReason) {
       p.lisp.print(p.lisp.eval("(handler-case (top-level (achieve '(robot-at (0.0 0.4 1.5708))))"
                                "  (navigation-failure (f) (failure-reason f)))"));
   EXPECT_EQ(reason, "blocked");
+  // A bad action is the module's Lisp error: a plan failure that names the module and keeps it.
   const std::string bad =
       p.lisp.print(p.lisp.eval("(handler-case (top-level (pm-execute 'navigation (an action (type "
                                "navigate) (goal-pose '(0 0)))))"
-                               "  (error (e) (format nil \"~a\" e)))"),
+                               "  (process-module-failure (e)"
+                               "    (format nil \"~a ~a: ~a\" (failure-module e)"
+                               "            (type-of (process-module-original e)) e)))"),
                    false);
-  EXPECT_NE(bad.find("goal pose"), std::string::npos) << bad;
+  EXPECT_EQ(bad.rfind("navigation type-error: process module navigation failed: type error: "
+                      "expected a goal pose",
+                      0),
+            0u)
+      << bad;
 }
 
 // Plans see the belief: *robot-pose* holds where the robot thinks it stopped, and
