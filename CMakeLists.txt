@@ -11,6 +11,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ARPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ARPLAN_TSAN "Build with ThreadSanitizer (not with ARPLAN_SANITIZE)" OFF)
 option(ARPLAN_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 option(ARPLAN_BUILD_SIM "Build the Simbody/FCL simulator layer" ON)
 
@@ -19,6 +20,14 @@ if(ARPLAN_SANITIZE OR ARPLAN_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(ARPLAN_ASAN=1)
+endif()
+if(ARPLAN_TSAN)
+  if(ARPLAN_SANITIZE OR ARPLAN_FUZZ)
+    message(FATAL_ERROR "ARPLAN_TSAN cannot be combined with ARPLAN_SANITIZE or ARPLAN_FUZZ")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+  add_compile_definitions(ARPLAN_TSAN=1)
 endif()
 
 # Static Boost keeps `rpl` startup cheap: one shared object fewer to map and relocate.

@@ -33,6 +33,11 @@ if(ARPLAN_SANITIZE OR ARPLAN_FUZZ)
     target_link_options(arplan_${name} INTERFACE $<INSTALL_INTERFACE:-fsanitize=address,undefined>)
   endforeach()
 endif()
+if(ARPLAN_TSAN)
+  foreach(name ${arplan_exported_libraries})
+    target_link_options(arplan_${name} INTERFACE $<INSTALL_INTERFACE:-fsanitize=thread>)
+  endforeach()
+endif()
 
 foreach(folder ${arplan_header_folders})
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${folder}/ DESTINATION ${ARPLAN_INSTALL_INCLUDEDIR}/${folder}

@@ -14,6 +14,8 @@
 
 #if defined(ARPLAN_ASAN)
 #include <sanitizer/common_interface_defs.h>
+#elif defined(ARPLAN_TSAN)
+#include <sanitizer/tsan_interface.h>
 #endif
 
 namespace arplan {
@@ -27,7 +29,7 @@ size_t page_size() {
   return size;
 }
 
-#if defined(ARPLAN_ASAN)
+#if defined(ARPLAN_ASAN) || defined(ARPLAN_TSAN)
 constexpr size_t kStackMargin = size_t{4} << 20;  // sanitizer frames are much larger
 #else
 constexpr size_t kStackMargin = size_t{512} << 10;
@@ -60,19 +62,41 @@ struct ReservedStack {
   }
 };
 
-// ASan must be told about every stack switch, or it reports the other stack's frames as
-// overflows when exceptions unwind.
+// The sanitizers must be told about every stack switch: ASan, or it reports the other stack's
+// frames as overflows when exceptions unwind; TSan, or it takes a fiber's frames for its
+// caller's and reports races (or crashes) between them. Each fiber gets a TSan context of its
+// own, switched to just before the stack is, and switching synchronises the two sides, since
+// they run one at a time on one thread.
 struct SanitizerSwitch {
-#if defined(ARPLAN_ASAN)
+  SanitizerSwitch(const SanitizerSwitch&) = delete;
+  SanitizerSwitch& operator=(const SanitizerSwitch&) = delete;
+#if defined(ARPLAN_TSAN)
+  void* own = __tsan_create_fiber(0);
+  void* resumer = nullptr;
+  SanitizerSwitch() = default;
+  ~SanitizerSwitch() { __tsan_destroy_fiber(own); }
+  // Into the fiber, from whoever resumes it; that one is remembered for the way back.
+  void enter(const void*, size_t) {
+    resumer = __tsan_get_current_fiber();
+    __tsan_switch_to_fiber(own, 0);
+  }
+  // Back to whoever resumed the fiber.
+  void leave(const void*, size_t) { __tsan_switch_to_fiber(resumer, 0); }
+  void finish(const void**, size_t*) {}
+#elif defined(ARPLAN_ASAN)
   void* fake_stack = nullptr;
-  void start(const void* bottom, size_t size) {
+  SanitizerSwitch() = default;
+  void enter(const void* bottom, size_t size) {
     __sanitizer_start_switch_fiber(&fake_stack, bottom, size);
   }
+  void leave(const void* bottom, size_t size) { enter(bottom, size); }
   void finish(const void** old_bottom, size_t* old_size) {
     __sanitizer_finish_switch_fiber(fake_stack, old_bottom, old_size);
   }
 #else
-  void start(const void*, size_t) {}
+  SanitizerSwitch() = default;
+  void enter(const void*, size_t) {}
+  void leave(const void*, size_t) {}
   void finish(const void**, size_t*) {}
 #endif
 };
@@ -118,7 +142,7 @@ Fiber::Fiber(Runtime& rt, Body body, FiberStackSize size)
       st->error = std::current_exception();
     }
     st->done = true;
-    st->sanitizer.start(st->caller_bottom, st->caller_size);
+    st->sanitizer.leave(st->caller_bottom, st->caller_size);
     return std::move(st->caller);
   });
 }
@@ -140,7 +164,7 @@ bool Fiber::resume() {
   State* st = state_.get();
   if (st->done) return false;
   st->started = true;
-  st->sanitizer.start(st->stack.usable, st->stack.bytes);
+  st->sanitizer.enter(st->stack.usable, st->stack.bytes);
   st->self = std::move(st->self).resume();
   st->sanitizer.finish(nullptr, nullptr);
   if (st->error) {
@@ -160,7 +184,7 @@ void Fiber::yield(Ctx& cx) {
   Fiber* f = of(cx);
   if (!f) simple_error(cx, "yield: not running in a task fiber");
   State* st = f->state_.get();
-  st->sanitizer.start(st->caller_bottom, st->caller_size);
+  st->sanitizer.leave(st->caller_bottom, st->caller_size);
   st->caller = std::move(st->caller).resume();
   st->sanitizer.finish(&st->caller_bottom, &st->caller_size);
   if (st->unwinding) {
@@ -179,7 +203,7 @@ struct MainStack {
   ~MainStack() {
     if (!self) return;
     stopping = true;
-    sanitizer.start(stack.usable, stack.bytes);
+    sanitizer.enter(stack.usable, stack.bytes);
     self = std::move(self).resume();
     sanitizer.finish(nullptr, nullptr);
   }
@@ -206,7 +230,7 @@ void run_on_main_stack(Runtime& rt, const std::function<void()>& fn) {
   }
   ms.job = &fn;
   ms.running = true;
-  ms.sanitizer.start(ms.stack.usable, ms.stack.bytes);
+  ms.sanitizer.enter(ms.stack.usable, ms.stack.bytes);
   ms.self = std::move(ms.self).resume();
   ms.sanitizer.finish(nullptr, nullptr);
   ms.running = false;
@@ -238,11 +262,11 @@ MainStack& main_stack_of(Runtime& rt) {
       } catch (...) {
         ms->error = std::current_exception();
       }
-      ms->sanitizer.start(ms->caller_bottom, ms->caller_size);
+      ms->sanitizer.leave(ms->caller_bottom, ms->caller_size);
       ms->caller = std::move(ms->caller).resume();
       ms->sanitizer.finish(&ms->caller_bottom, &ms->caller_size);
     }
-    ms->sanitizer.start(ms->caller_bottom, ms->caller_size);
+    ms->sanitizer.leave(ms->caller_bottom, ms->caller_size);
     return std::move(ms->caller);
   });
   return *ms;
