@@ -186,8 +186,9 @@ void install_prolog(Runtime& rt) {
                    "(%def-fact-group NAME EXTENDABLE CLAUSES LIBRARY-P): behind def-fact-group.");
   rt.define_native("%prolog-condition-type-p", condition_type_p_, 1,
                    "Whether a symbol names a condition type, for instance-of.");
-  rt.define_native("prolog-inferences", inferences_, 0,
-                   "The number of Prolog predicate calls made so far, for benchmarks.");
+  rt.define_native(
+      "prolog-inferences", inferences_, 0,
+      "The number of Prolog predicate calls made so far on this thread, for benchmarks.");
   run_on_main_stack(rt, [&] {
     eval_library_source(rt.main(), kPrologLispSource, "reasoning/prolog/prolog.lisp");
   });

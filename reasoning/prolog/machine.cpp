@@ -8,7 +8,7 @@
 
 namespace arplan::prolog {
 
-uint64_t Machine::inferences = 0;
+thread_local uint64_t Machine::inferences = 0;
 
 namespace {
 constexpr uint32_t kNoFrame = UINT32_MAX;

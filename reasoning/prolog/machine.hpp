@@ -80,7 +80,9 @@ class Machine {
   // Unifies c's head with args (c->arity cells); on failure nothing stays bound. For retract.
   bool match_head(const Clause* c, const Cell* args);
 
-  static uint64_t inferences;  // every predicate call, for the benchmarks' LIPS figure
+  // Every predicate call on this thread, for the benchmarks' LIPS figure; one count per thread,
+  // so that interpreters on several threads do not race on it.
+  static thread_local uint64_t inferences;
 
  private:
   struct Frame {
