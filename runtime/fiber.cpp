@@ -63,10 +63,9 @@ struct ReservedStack {
 };
 
 // The sanitizers must be told about every stack switch: ASan, or it reports the other stack's
-// frames as overflows when exceptions unwind; TSan, or it takes a fiber's frames for its
-// caller's and reports races (or crashes) between them. Each fiber gets a TSan context of its
-// own, switched to just before the stack is, and switching synchronises the two sides, since
-// they run one at a time on one thread.
+// frames as overflows when exceptions unwind; TSan, whose shadow call stack and clocks assume
+// one stack per thread. Each fiber gets a TSan context of its own, switched to just before the
+// stack is, and switching synchronises the two sides, since they run one at a time.
 struct SanitizerSwitch {
   SanitizerSwitch(const SanitizerSwitch&) = delete;
   SanitizerSwitch& operator=(const SanitizerSwitch&) = delete;
