@@ -2,7 +2,7 @@
 set(test_dirs layering draw runtime embedding stdlib reader prolog plans sandbox cli install conformance
     learning arplace_lisp planner)
 if(ARPLAN_BUILD_SIM)
-  list(APPEND test_dirs sim golden)
+  list(APPEND test_dirs sim golden soak)
 endif()
 foreach(dir ${test_dirs})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
