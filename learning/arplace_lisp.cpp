@@ -39,7 +39,12 @@ MapObject& map_of(Ctx& cx, Value v, const char* who) {
   return *static_cast<MapObject*>(v.as<Foreign>()->data);
 }
 
-Value wrap(Ctx& cx, MapObject* m) { return cx.rt.make_foreign(&kMapClass, m); }
+// The grid lives outside the heap, so the collector is told of it: uncounted, maps tens of KB
+// each would pile up between collections that their few heap bytes do not bring on.
+Value wrap(Ctx& cx, MapObject* m) {
+  cx.rt.heap().note_external(sizeof(MapObject) + m->map.cells().size() * sizeof(float));
+  return cx.rt.make_foreign(&kMapClass, m);
+}
 
 double real(Ctx& cx, Value v, const char* who, const char* what) {
   double x = NAN;

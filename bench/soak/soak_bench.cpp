@@ -18,7 +18,10 @@ using namespace arplan;
 
 namespace {
 
+using soak::ProcessSample;
+
 constexpr double kRssGrowth = 0.05;
+constexpr long kTasksInOneRun = 20000;
 
 struct Options {
   int projections = 10000;
@@ -85,14 +88,25 @@ int main(int argc, char** argv) {
   ok &= report(tasks, o.tasks / 10, cpu, o.tasks, "task");
 
   t0 = bench::thread_cpu_seconds();
-  const soak::SimulatedDay day = host.simulated_day(o.day, 60, 60);
+  const soak::SimulatedDay day = host.simulated_day(o.day, 1, 3600);
   cpu = bench::thread_cpu_seconds() - t0;
   std::printf(
-      "a plan of %.0f simulated s, the light toggled every 60 s: the monitor fired %ld "
+      "a plan of %.0f simulated s, the light toggled every second: the monitor fired %ld "
       "times (expected %ld); %zu trace events\n",
       o.day, day.fired, day.expected, day.trace_events);
-  ok &= report(day.series, 3600, cpu, o.day / 3600, "simulated hour");
+  ok &= report(day.series, 1, cpu, o.day / 3600, "simulated hour");
   ok &= day.fired == day.expected;
+
+  // Not a bound: what a host that never ends its top-level plan would hold per task.
+  const soak::SoakSeries one = host.tasks_in_one_run(kTasksInOneRun);
+  const ProcessSample &before = one.points[0].sample, &first = one.points[1].sample,
+                      &second = one.points[2].sample;
+  std::printf(
+      "%ld short tasks inside one top-level plan, run twice: RSS %ld -> %ld -> %ld KB, "
+      "%.2f KB per task held until the run ends, %+.2f %% in the second run\n",
+      kTasksInOneRun, before.rss_kb, first.rss_kb, second.rss_kb,
+      double(first.rss_kb - before.rss_kb) / kTasksInOneRun,
+      100.0 * double(second.rss_kb - first.rss_kb) / double(first.rss_kb));
 
   char note[256];
   std::snprintf(note, sizeof note, "soak_bench --projections %d --tasks %ld --day %.0f",

@@ -16,21 +16,20 @@ struct Curve {
   Measure measure;
 };
 
-draw::Range padded(double lo, double hi) {
-  const double pad = std::max(0.05 * (hi - lo), 0.05 * std::max(1.0, hi));
-  return {std::max(0.0, lo - pad), hi + pad};
+// One scale for every plot of a row, from zero, so that a flat curve looks as flat as it is.
+draw::Range shared_range(const std::vector<SoakSeries>& series, const std::vector<Curve>& curves) {
+  double hi = 1;
+  for (const SoakSeries& s : series)
+    for (const Curve& c : curves)
+      for (const SoakPoint& p : s.points) hi = std::max(hi, c.measure(p.sample));
+  return {0, 1.1 * hi};
 }
 
-draw::Plot plot_series(const SoakSeries& s, const std::vector<Curve>& curves,
-                       const std::string& y_label, bool legend) {
-  double lo = 1e300, hi = -1e300;
-  for (const Curve& c : curves)
-    for (const SoakPoint& p : s.points) {
-      lo = std::min(lo, c.measure(p.sample));
-      hi = std::max(hi, c.measure(p.sample));
-    }
+// The last plot is wider by the legend's room, so the data rectangles match.
+draw::Plot plot_series(const SoakSeries& s, const std::vector<Curve>& curves, draw::Range y,
+                       const std::string& y_label, const std::string* legend_note) {
   const double last = s.points.empty() ? 1 : s.points.back().step;
-  draw::Plot plot(520, 380, {0, std::max(1.0, last)}, padded(lo, hi));
+  draw::Plot plot(legend_note ? 760 : 480, 380, {0, 1.04 * std::max(1.0, last)}, y);
   plot.title(s.name);
   plot.x_label(s.unit);
   plot.y_label(y_label);
@@ -44,16 +43,20 @@ draw::Plot plot_series(const SoakSeries& s, const std::vector<Curve>& curves,
     plot.markers(points, draw::Marker::Dot, colour, 4);
     entries.push_back({curves[i].label, colour});
   }
-  if (legend) plot.legend(entries);
+  if (legend_note) {
+    plot.legend(entries);
+    plot.note(*legend_note);
+  }
   return plot;
 }
 
 void draw_row(const std::vector<SoakSeries>& series, const std::vector<Curve>& curves,
               const std::string& y_label, const std::string& path, const std::string& note) {
+  const draw::Range y = shared_range(series, curves);
   std::vector<draw::Plot> plots;
   for (size_t i = 0; i < series.size(); ++i)
-    plots.push_back(plot_series(series[i], curves, y_label, i + 1 == series.size()));
-  plots.back().note(note);
+    plots.push_back(
+        plot_series(series[i], curves, y, y_label, i + 1 == series.size() ? &note : nullptr));
   draw::PlotRow(std::move(plots)).save(path);
 }
 

@@ -70,9 +70,20 @@ SoakSeries SoakHost::short_tasks(long tasks, long every) {
   return series;
 }
 
+SoakSeries SoakHost::tasks_in_one_run(long tasks) {
+  if (tasks % kTasksPerPlan != 0) throw std::invalid_argument("soak: tasks are run ten at once");
+  SoakSeries series{"tasks in one run", "runs", {}};
+  record(series, 0);
+  for (int run = 1; run <= 2; ++run) {
+    lisp_.call("soak-tasks-in-one-run", {lisp_.integer(tasks / kTasksPerPlan)});
+    record(series, run);
+  }
+  return series;
+}
+
 SimulatedDay SoakHost::simulated_day(double seconds, double period, int sample_every) {
   SimulatedDay out;
-  out.series = {"simulated day", "simulated s", {}};
+  out.series = {"simulated day", "simulated hours", {}};
   record(out.series, 0);
   sampling_ = &out.series;
   const long toggles = static_cast<long>(seconds / period);

@@ -18,7 +18,7 @@ struct Projections {
 };
 
 struct SimulatedDay {
-  SoakSeries series;  // steps are simulated seconds
+  SoakSeries series;  // steps are simulated hours
   long fired = 0;     // the monitor's count, as the plan returned it
   long expected = 0;  // the times the light came on
   size_t trace_events = 0;
@@ -35,6 +35,10 @@ class SoakHost {
   // Runs `tasks` short tasks, ten to a top-level plan (soak-tasks), sampling after every
   // `every` tasks; throws unless every task ran.
   SoakSeries short_tasks(long tasks, long every);
+  // `tasks` short tasks inside one top-level plan (soak-tasks-in-one-run), run twice: the
+  // run's task tree is kept until the next run starts, so memory grows within the first and
+  // is reused by the second. Samples before, after the first run and after the second.
+  SoakSeries tasks_in_one_run(long tasks);
   // One top-level plan (soak-day) of `seconds` simulated seconds; the light toggles every
   // `period` seconds and the process is sampled every `sample_every` toggles.
   SimulatedDay simulated_day(double seconds, double period, int sample_every);

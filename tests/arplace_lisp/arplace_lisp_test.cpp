@@ -212,5 +212,19 @@ TEST_F(ArplaceLisp, BadArgumentsAreClearErrors) {
       std::string::npos);
 }
 
+// A map's grid lives outside the collector's heap. Uncounted, the maps a long run makes pile up
+// between collections: each projection of pick-two-cups left about 250 KB of them, which the
+// collector found only every 150 runs or so (bench/soak/). Counted, the heap's allocation since
+// the last collection grows by the grid's floats.
+TEST_F(ArplaceLisp, AMapsGridCountsTowardsTheNextCollection) {
+  lisp->eval("(defvar ?cup (perceived 'cup-1 -0.2 0.1))");
+  lisp->eval("(defvar m (arplace ?cup :arm :left))");
+  const size_t before = lisp->runtime().heap().allocated_bytes();
+  lisp->eval("(setq m (arplace ?cup :arm :left))");
+  const size_t grew = lisp->runtime().heap().allocated_bytes() - before;
+  // This map's grid holds about 14,600 floats; uncounted, the call added under 1 KB.
+  EXPECT_GE(grew, 14000 * sizeof(float));
+}
+
 }  // namespace
 }  // namespace arplan::testing
