@@ -7,9 +7,9 @@
 # first tenth grows by at most 5 % by the end, descriptors and mappings not at all) and the
 # curves drawn to bench/soak/soak-memory.png and soak-handles.png. Arguments go to soak_bench
 # (--projections N --tasks N --day SECONDS --out DIR). The plans' own warnings (ARPLACE
-# extrapolations) go to stderr, which this script drops.
+# extrapolations, thousands of lines) are dropped from stderr; anything else shows.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 BUILD_DIR=${BUILD_DIR:-build}
 cmake --build "$BUILD_DIR" --target soak_bench
-"$BUILD_DIR/bin/soak_bench" "$@" 2>/dev/null
+"$BUILD_DIR/bin/soak_bench" "$@" 2> >(grep -v '^warning: ARPLACE' >&2)

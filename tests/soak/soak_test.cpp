@@ -3,6 +3,8 @@
 // descriptors and memory mappings do not grow.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "bench/soak/process_probe.hpp"
 #include "bench/soak/soak_workloads.hpp"
 
@@ -49,30 +51,33 @@ TEST(SoakProbe, JudgesFromTheFirstSampleAfterTheWarmUp) {
   EXPECT_FALSE(check_flat(series({{1000, 5, 200}}), 1, kRssGrowth).ok);  // nothing to compare
 }
 
-// Pick-two-cups' projections leave garbage the collector does not count (memory outside its
-// heap), so resident memory climbs until the first collections, about 150 runs in: the warm-up
-// is the first half.
+// Resident memory climbs while the heap grows to its working size, over the first 50 or so
+// projections, and the first few thousand short tasks in a fresh interpreter: the warm-up is
+// the first third, half for the tasks.
 TEST(Soak, ProjectionsLeaveMemoryDescriptorsAndMappingsFlat) {
   SoakHost host(ARPLAN_SOURCE_DIR);
-  const Projections p = host.projections(600, 30, true);
-  const SoakVerdict v = check_flat(p.series, 300, kRssGrowth);
-  EXPECT_TRUE(v.ok) << v.message;
-  EXPECT_LT(p.failures, 60) << "most seeds pick both cups";
+  const Projections p = host.projections(300, 10, true);
+  const SoakVerdict v = check_flat(p.series, 100, kRssGrowth);
+  std::printf("%s\n", v.message.c_str());
+  EXPECT_TRUE(v.ok);
+  EXPECT_LT(p.failures, 30) << "most seeds pick both cups";
 }
 
-// Likewise short tasks in a fresh interpreter: resident memory climbs for the first 30,000 or so.
 TEST(Soak, ShortTasksLeaveMemoryDescriptorsAndMappingsFlat) {
   SoakHost host(ARPLAN_SOURCE_DIR);
-  const SoakSeries s = host.short_tasks(60000, 3000);
-  const SoakVerdict v = check_flat(s, 30000, kRssGrowth);
-  EXPECT_TRUE(v.ok) << v.message;
+  const SoakSeries s = host.short_tasks(80000, 4000);
+  const SoakVerdict v = check_flat(s, 40000, kRssGrowth);
+  std::printf("%s\n", v.message.c_str());
+  EXPECT_TRUE(v.ok);
 }
 
+// The light toggles every simulated second: 3,600 changes, 1,800 of them on.
 TEST(Soak, ASimulatedHourFiresTheMonitorOncePerLightOnAndStaysFlat) {
   SoakHost host(ARPLAN_SOURCE_DIR);
-  const SimulatedDay day = host.simulated_day(3600, 60, 6);
-  EXPECT_EQ(day.expected, 30);
-  EXPECT_EQ(day.fired, day.expected);
-  const SoakVerdict v = check_flat(day.series, 360, kRssGrowth);
-  EXPECT_TRUE(v.ok) << v.message;
+  const SimulatedDay hour = host.simulated_day(3600, 1, 360);
+  EXPECT_EQ(hour.expected, 1800);
+  EXPECT_EQ(hour.fired, hour.expected);
+  const SoakVerdict v = check_flat(hour.series, 0.1, kRssGrowth);
+  std::printf("%s\n", v.message.c_str());
+  EXPECT_TRUE(v.ok);
 }
