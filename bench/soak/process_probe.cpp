@@ -54,12 +54,13 @@ SoakVerdict check_flat(const SoakSeries& series, double warmed_up, double rss_gr
   const double growth = static_cast<double>(b.rss_kb - a.rss_kb) / static_cast<double>(a.rss_kb);
   const bool ok = growth <= rss_growth && b.fds <= a.fds && b.mappings <= a.mappings;
   char text[512];
-  std::snprintf(text, sizeof text,
-                "%s: %s %g -> %g: RSS %ld -> %ld KB (%+.2f %%, bound %+.1f %%), fds %d -> %d, "
-                "mappings %d -> %d: %s",
-                series.name.c_str(), series.unit.c_str(), base->step, series.points.back().step,
-                a.rss_kb, b.rss_kb, 100 * growth, 100 * rss_growth, a.fds, b.fds, a.mappings,
-                b.mappings, ok ? "flat" : "GROWS");
+  std::snprintf(
+      text, sizeof text,
+      "%s: %s %.10g -> %.10g: RSS %ld -> %ld KB (%+.2f %%, bound %+.1f %%), fds %d -> %d, "
+      "mappings %d -> %d: %s",
+      series.name.c_str(), series.unit.c_str(), base->step, series.points.back().step, a.rss_kb,
+      b.rss_kb, 100 * growth, 100 * rss_growth, a.fds, b.fds, a.mappings, b.mappings,
+      ok ? "flat" : "GROWS");
   return {ok, text};
 }
 

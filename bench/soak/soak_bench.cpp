@@ -21,6 +21,7 @@ namespace {
 using soak::ProcessSample;
 
 constexpr double kRssGrowth = 0.05;
+constexpr double kWarmUp = 0.1;  // of the projections and the tasks; the day's is its first hour
 constexpr long kTasksInOneRun = 20000;
 
 struct Options {
@@ -79,13 +80,13 @@ int main(int argc, char** argv) {
   double cpu = bench::thread_cpu_seconds() - t0;
   std::printf("pick-two-cups projected %d times, seeds 1 to %d, %d failed\n", o.projections,
               o.projections, p.failures);
-  ok &= report(p.series, o.projections / 10, cpu, o.projections, "projection");
+  ok &= report(p.series, kWarmUp * o.projections, cpu, o.projections, "projection");
 
   t0 = bench::thread_cpu_seconds();
   const soak::SoakSeries tasks = host.short_tasks(o.tasks, o.tasks / 100);
   cpu = bench::thread_cpu_seconds() - t0;
   std::printf("%ld short tasks, ten to a top-level plan\n", o.tasks);
-  ok &= report(tasks, o.tasks / 10, cpu, o.tasks, "task");
+  ok &= report(tasks, kWarmUp * o.tasks, cpu, o.tasks, "task");
 
   t0 = bench::thread_cpu_seconds();
   const soak::SimulatedDay day = host.simulated_day(o.day, 1, 3600);
@@ -111,8 +112,8 @@ int main(int argc, char** argv) {
   char note[256];
   std::snprintf(note, sizeof note, "soak_bench --projections %d --tasks %ld --day %.0f",
                 o.projections, o.tasks, o.day);
-  soak::draw_soak({p.series, tasks, day.series}, o.out + "/soak-memory.png",
-                  o.out + "/soak-handles.png", note);
+  soak::draw_soak({p.series, tasks, day.series}, {kWarmUp * o.projections, kWarmUp * o.tasks, 1},
+                  o.out + "/soak-memory.png", o.out + "/soak-handles.png", note);
   std::printf("%s\n", ok ? "all bounds met" : "A BOUND IS NOT MET");
   return ok ? 0 : 1;
 }

@@ -10,8 +10,10 @@
 namespace arplan::soak {
 
 // Writes the memory curves to `memory_png` and the descriptor and mapping counts to
-// `handles_png`; `note` says how the run was made.
-void draw_soak(const std::vector<SoakSeries>& series, const std::string& memory_png,
-               const std::string& handles_png, const std::string& note);
+// `handles_png`, a dashed line at each series' end of warm-up (`warmed_up`, one per series,
+// where the check's baseline is); `note` says how the run was made.
+void draw_soak(const std::vector<SoakSeries>& series, const std::vector<double>& warmed_up,
+               const std::string& memory_png, const std::string& handles_png,
+               const std::string& note);
 
 }  // namespace arplan::soak
