@@ -51,9 +51,9 @@ TEST(SoakProbe, JudgesFromTheFirstSampleAfterTheWarmUp) {
   EXPECT_FALSE(check_flat(series({{1000, 5, 200}}), 1, kRssGrowth).ok);  // nothing to compare
 }
 
-// Resident memory climbs while the heap grows to its working size, over the first 50 or so
-// projections, and the first few thousand short tasks in a fresh interpreter: the warm-up is
-// the first third, half for the tasks.
+// Resident memory climbs while the heap grows to its working size: over the first 50 or so
+// projections, and the first 30,000 or so short tasks in a fresh interpreter. The warm-up is
+// the first third of the projections and half of the tasks.
 TEST(Soak, ProjectionsLeaveMemoryDescriptorsAndMappingsFlat) {
   SoakHost host(ARPLAN_SOURCE_DIR);
   const Projections p = host.projections(300, 10, true);
