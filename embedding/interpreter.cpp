@@ -29,14 +29,19 @@ Error to_error(Ctx& cx, Value condition) {
   return Error(format_error_report(cx, condition), type, message, frames);
 }
 
-// Runs `body` on the main stack; a Lisp condition or a stray non-local exit comes back as
-// arplan::Error, and the main context is left as it was found.
+}  // namespace
+
+// Runs `body` on the main stack, or on the context of the host function calling back into the
+// API; a Lisp condition or a stray non-local exit comes back as arplan::Error, and the context
+// is left as it was found.
 template <class Body>
-Value guarded(Runtime& rt, Body&& body) {
+Value Interpreter::guarded(Body&& body) {
+  Runtime& rt = *rt_;
   Value result;
   std::exception_ptr failure;
-  run_on_main_stack(rt, [&] {
-    Ctx& cx = rt.main();
+  Ctx* caller = host_caller_;
+  auto attempt = [&] {
+    Ctx& cx = caller ? *caller : rt.main();
     ContextState state(cx);
     try {
       try {
@@ -63,25 +68,37 @@ Value guarded(Runtime& rt, Body&& body) {
       state.restore(cx);
       failure = std::current_exception();
     }
-  });
+  };
+  if (caller)
+    attempt();
+  else
+    run_on_main_stack(rt, attempt);
   if (failure) std::rethrow_exception(failure);
   return result;
 }
 
-Value host_trampoline(Ctx& cx, const Value* args, int nargs) {
-  auto* fn = static_cast<Interpreter::HostFunction*>(cx.calling->data);
+Value Interpreter::call_host_function(Ctx& cx, const Value* args, int nargs) {
+  auto* fn = static_cast<HostFunction*>(cx.calling->data);
   Args handles;
   handles.reserve(static_cast<size_t>(nargs));
   for (int i = 0; i < nargs; ++i) handles.emplace_back(cx.rt, args[i]);
   Interpreter* owner = static_cast<Interpreter*>(cx.rt.host);
+  Ctx* outer = owner->host_caller_;
+  owner->host_caller_ = &cx;
+  std::string message;
   try {
-    return (*fn)(*owner, handles).get();
+    Value v = (*fn)(*owner, handles).get();
+    owner->host_caller_ = outer;
+    return v;
   } catch (const Error& e) {
-    simple_error(cx, e.message());
+    message = e.message();
+  } catch (...) {
+    owner->host_caller_ = outer;
+    throw;
   }
+  owner->host_caller_ = outer;
+  simple_error(cx, message);
 }
-
-}  // namespace
 
 Interpreter::Interpreter() : Interpreter(Options{}) {}
 
@@ -90,7 +107,7 @@ Interpreter::Interpreter(Options options) : rt_(std::make_unique<Runtime>(option
   if (options.output) rt_->output = options.output;
   if (options.errors) rt_->errors = options.errors;
   rt_->host = this;
-  guarded(*rt_, [&](Ctx& cx) {
+  guarded([&](Ctx& cx) {
     install_stdlib(*rt_);
     load_prelude(cx);
     return Value::nil();
@@ -108,19 +125,19 @@ void Interpreter::begin_evaluation() {
 
 Handle Interpreter::eval(std::string_view code, std::string_view source_name) {
   begin_evaluation();
-  return Handle(*rt_, guarded(*rt_, [&](Ctx& cx) { return eval_source(cx, code, source_name); }));
+  return Handle(*rt_, guarded([&](Ctx& cx) { return eval_source(cx, code, source_name); }));
 }
 
 Handle Interpreter::load_file(const std::string& path) {
   begin_evaluation();
-  return Handle(*rt_, guarded(*rt_, [&](Ctx& cx) { return arplan::load_file(cx, path); }));
+  return Handle(*rt_, guarded([&](Ctx& cx) { return arplan::load_file(cx, path); }));
 }
 
 void Interpreter::define_native(std::string_view name, HostFunction fn, Arity arity,
                                 std::string doc, NativeAccess access) {
   host_functions_.push_back(std::make_unique<HostFunction>(std::move(fn)));
   docs_.push_back(std::make_unique<std::string>(std::move(doc)));
-  Value native = rt_->define_native(name, host_trampoline, arity, docs_.back()->c_str(), access);
+  Value native = rt_->define_native(name, call_host_function, arity, docs_.back()->c_str(), access);
   native.as<Native>()->data = host_functions_.back().get();
 }
 
@@ -129,7 +146,7 @@ Handle Interpreter::call(std::string_view function_name, const Args& args) {
 }
 
 Handle Interpreter::call(const Handle& function, const Args& args) {
-  return Handle(*rt_, guarded(*rt_, [&](Ctx& cx) {
+  return Handle(*rt_, guarded([&](Ctx& cx) {
     Value f = function.get();
     if (f.is(Type::Symbol)) f = cx.symbol_value(f.as<Symbol>());
     if (!is_function(f)) type_error(cx, function.get(), "a function or a symbol naming one");
@@ -179,7 +196,7 @@ std::string Interpreter::to_string(const Handle& h) {
 
 std::string Interpreter::print(const Handle& h, bool escape) {
   std::string out;
-  guarded(*rt_, [&](Ctx& cx) {
+  guarded([&](Ctx& cx) {
     out = print_to_string(cx, h.get(), escape);
     return Value::nil();
   });
@@ -202,7 +219,7 @@ std::vector<std::string> Interpreter::complete(std::string_view prefix) const {
 
 bool Interpreter::incomplete(std::string_view code) {
   bool open = false;
-  guarded(*rt_, [&](Ctx& cx) {
+  guarded([&](Ctx& cx) {
     try {
       Reader reader(cx, code, "<input>");
       while (reader.read()) {

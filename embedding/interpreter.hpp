@@ -89,8 +89,14 @@ class Interpreter {
   Runtime& runtime() { return *rt_; }
 
  private:
+  static Value call_host_function(Ctx& cx, const Value* args, int nargs);
+  template <class Body>
+  Value guarded(Body&& body);
   void begin_evaluation();
   std::unique_ptr<Runtime> rt_;
+  // While a host function runs, the context that called it (a plan task's, say): the API's
+  // calls from inside it run there, on that context's own stack, not on the main one.
+  Ctx* host_caller_ = nullptr;
   std::vector<std::unique_ptr<HostFunction>> host_functions_;
   std::vector<std::unique_ptr<std::string>> docs_;
 };
