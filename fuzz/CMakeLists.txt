@@ -14,7 +14,11 @@ foreach(lib ${fuzzed_libraries})
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
-set(harnesses reader_fuzzer eval_fuzzer prolog_fuzzer trace_fuzzer)
+# The reset the interpreter harnesses share, without coverage instrumentation (see its .cpp).
+add_library(arplan_fuzz_reuse STATIC reusable_interpreter.cpp)
+target_link_libraries(arplan_fuzz_reuse PUBLIC arplan_interpreter)
+
+set(harnesses reader_fuzzer eval_fuzzer prolog_fuzzer trace_fuzzer plan_fuzzer)
 if(ARPLAN_BUILD_SIM)
   list(APPEND harnesses world_fuzzer)
 endif()
@@ -26,9 +30,10 @@ endforeach()
 # arplan_runtime calls eql, which stdlib/equality.cpp defines; link the runtime first so the
 # static-library scan finds it.
 target_link_libraries(reader_fuzzer PRIVATE arplan_runtime arplan_stdlib)
-target_link_libraries(eval_fuzzer PRIVATE arplan_interpreter)
+target_link_libraries(eval_fuzzer PRIVATE arplan_fuzz_reuse arplan_interpreter)
 target_link_libraries(prolog_fuzzer PRIVATE arplan_prolog)
 target_link_libraries(trace_fuzzer PRIVATE arplan_plans)
+target_link_libraries(plan_fuzzer PRIVATE arplan_fuzz_reuse arplan_plans)
 if(ARPLAN_BUILD_SIM)
   target_link_libraries(world_fuzzer PRIVATE arplan_sim)
 endif()

@@ -6,19 +6,22 @@
 #include <cstdint>
 #include <string_view>
 
+#include "fuzz/reusable_interpreter.hpp"
 #include "fuzz/sandboxed_interpreter.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  // One interpreter for the whole run, reset after each input to its state before the first
+  // (reusable_interpreter.hpp), so an input runs as in a fresh one and a crash replays alone.
+  static auto* shared =
+      new arplan::fuzz::ReusableInterpreter(arplan::fuzz::sandboxed_options(), {});
   std::string_view code(reinterpret_cast<const char*>(data), size);
-  // A fresh interpreter per input: an input may redefine any function or macro, so a shared
-  // one would let earlier inputs change what later ones mean and crashes would not replay.
-  // (Measured: sharing one only halves the time per input, since evaluation dominates.)
-  arplan::Interpreter lisp(arplan::fuzz::sandboxed_options());
+  arplan::Interpreter& lisp = shared->prepare(code);
   try {
     arplan::Handle result = lisp.eval(code, "<fuzz>");
     lisp.print(result);
     lisp.print(result, false);
   } catch (const arplan::Error&) {
   }
+  shared->reset();
   return 0;
 }

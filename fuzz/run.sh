@@ -8,12 +8,12 @@ set -euo pipefail
 
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${ARPLAN_FUZZ_BUILD:-$root/build-fuzz}"
-all=(reader eval prolog trace world)
+all=(reader eval plan prolog trace world)
 
 # What each harness's inputs look like: the dictionary, and the longest input worth trying
 # (a golden trace is up to 17 kB; Lisp, Prolog and world files stay small).
-declare -A dict=([reader]=lisp [eval]=lisp [prolog]=prolog [trace]=trace [world]=world)
-declare -A max_len=([reader]=4096 [eval]=4096 [prolog]=4096 [trace]=20000 [world]=4096)
+declare -A dict=([reader]=lisp [eval]=lisp [plan]=plan [prolog]=prolog [trace]=trace [world]=world)
+declare -A max_len=([reader]=4096 [eval]=4096 [plan]=4096 [prolog]=4096 [trace]=20000 [world]=4096)
 
 # The world harness needs the simulator layer, which fuzz builds configured before it had
 # left out: such a build is configured again with it. -O1 with line tables only compiles
@@ -58,6 +58,11 @@ for h in "${harnesses[@]}"; do
   # Known classes of eval hang and memory blow-up (see regressions/) would otherwise end the
   # run at the first one: fork mode records them as artifacts and goes on; crashes still stop.
   [[ "$h" == eval ]] && extra=(-fork=1 -ignore_timeouts=1 -ignore_ooms=1)
+  # The eval and plan harnesses reuse one interpreter, so an input's garbage outlives it and
+  # libFuzzer's per-input leak check (a whole-heap LeakSanitizer scan after any input that
+  # allocated more than it freed) would run after nearly every input; leaks are still
+  # reported when the process (in fork mode, each child) exits.
+  [[ "$h" == eval || "$h" == plan ]] && extra+=(-detect_leaks=0)
   echo "== ${h}_fuzzer for ${seconds}s (log: $log)"
   before=$(ls "$build/artifacts" | wc -l)
   # The scratch corpus comes first: libFuzzer writes new inputs only into the first directory.

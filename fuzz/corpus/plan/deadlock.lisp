@@ -1,0 +1,2 @@
+(wait-for (make-fluent :value nil))
+(par (wait-for (make-fluent)) (fail "and"))

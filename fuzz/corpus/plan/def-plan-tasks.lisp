@@ -1,0 +1,3 @@
+(def-plan fetch (x) (wait-duration 1) (list 'got x))
+(par (fetch 'cup) (fetch 'plate))
+(task-tree)

@@ -1,0 +1,1 @@
+(partial-order ((:tag a (wait-duration 2)) (:tag b 'b)) (:order a b))
